@@ -1,0 +1,83 @@
+//! # worley-shade: write numeric code once, run it on every executor
+//!
+//! The Sh analogue at the bottom of worley. Shading code is written once, generic over the
+//! [`Real`] trait, and runs as:
+//!
+//! - plain scalar Rust, with `f32` (the reference);
+//! - SIMD lanes, with [`F32x16`] inside [`dispatch`] (AVX-512 / AVX2 chosen at run time);
+//! - a recorded [`Program`], with [`RecF32`] inside [`Program::record`]: typed, scalarised SSA
+//!   with common subexpressions shared, constants folded and dead code dropped, which
+//!   - prints as readable text (`Display`),
+//!   - becomes a WGSL function or compute shader ([`wgsl`]), and GLSL, HLSL, MSL or SPIR-V
+//!     through naga ([`export`]),
+//!   - runs on the CPU in the interpreter ([`Evaluator`]), for programs composed at run time,
+//!   - composes with other programs by the shader algebra ([`Program::connect`],
+//!     [`Program::combine`], [`Program::bind_f32`], [`Program::freeze`], ...).
+//!
+//! The scalar, lane and interpreter results agree bit for bit: every primitive is an exact
+//! IEEE or integer operation defined once, and the transcendental functions are written over
+//! those primitives ([`math`]) instead of calling libm. The GPU agrees within a tolerance.
+//!
+//! ```
+//! use worley_shade::{Program, Real, RecF32, Vec2, wgsl};
+//!
+//! // Generic code: distance from a ring, for any executor.
+//! fn ring<R: Real>(p: Vec2<R>, radius: R) -> R {
+//!     (p.length() - radius).abs()
+//! }
+//!
+//! // Scalar Rust.
+//! assert_eq!(ring(Vec2::<f32>::from_fn(|i| [3.0, 4.0][i]), 2.0), 3.0);
+//!
+//! // Recorded, then emitted as WGSL.
+//! let program = Program::record("ring", |r| {
+//!     let p: Vec2<RecF32> = r.input("p");
+//!     let radius = r.float("radius", 0.5, 0.0..=1.0, "Radius of the ring.");
+//!     r.output("d", ring(p, radius));
+//! })
+//! .unwrap();
+//! let source = wgsl::function(&program);
+//! println!("{source}");
+//! assert!(source.contains("fn ring(p: vec2<f32>, radius: f32) -> RingOutput"));
+//! wgsl::validate(&source).unwrap();
+//! ```
+//!
+//! ## Why these choices
+//!
+//! - **Lane type.** [`F32x16`] is a plain 16-element array, dispatched at run time to
+//!   AVX-512 or AVX2 by [`dispatch`]; see [`lanes`] for why neither `wide` (instruction set
+//!   fixed at compile time) nor `pulp` (a second operation vocabulary) was used.
+//! - **Lazy select.** [`Real::lazy_select`] is the one structured construct: a region
+//!   evaluated only where some lane needs it, with exactly `select`'s result. The exact
+//!   cellular search uses it so that only rare samples pay for a wider search.
+//!
+//! ## Speed of the interpreter
+//!
+//! `cargo bench -p worley-shade` compares [`Evaluator`] with the native lanes on one
+//! program of about 300 ops (a hash and a 3x3 minimum search); the measured ratio is in the
+//! README of the repository.
+
+pub mod algebra;
+mod error;
+pub mod eval;
+pub mod export;
+pub mod ir;
+pub mod lanes;
+pub mod math;
+mod real;
+mod record;
+mod scalar;
+mod sem;
+mod tuple;
+mod values;
+pub mod wgsl;
+
+pub use error::{NameKind, PortDesc, ShadeError};
+pub use eval::Evaluator;
+pub use export::{Lang, ShaderCode};
+pub use ir::{Op, Program, ScalarType, Uniform, UniformKind};
+pub use lanes::{F32x16, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on};
+pub use real::{Bundle, LeafZip, Mask, Real, Uint, W32};
+pub use record::{PortValue, RecBool, RecF32, RecLeaf, RecU32, Recorder};
+pub use tuple::{Tuple, Vec2, Vec3, Vec4};
+pub use values::{Column, Grid, UniformValues};

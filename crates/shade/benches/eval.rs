@@ -10,6 +10,7 @@ use worley_shade::{
     Column, Evaluator, F32x16, LaneKernel, Program, Real, RecF32, Uint, UniformValues, Vec2, dispatch,
 };
 
+#[inline(always)]
 fn hash<R: Real>(x: R::U, y: R::U) -> (R::U, R::U) {
     let k = R::U::splat(1_664_525);
     let c = R::U::splat(1_013_904_223);

@@ -1,0 +1,457 @@
+//! The friendly API: a validated configuration, per-point samples, and region rendering on
+//! all cores with SIMD lanes.
+
+use std::num::Wrapping;
+
+use rayon::prelude::*;
+use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, W32, dispatch};
+
+use crate::basis::{Lattice, nearest};
+use crate::exact::{Plan, Search};
+use crate::hash::seed_offset;
+use crate::metric::Metric;
+
+/// An invalid configuration or input.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CellularError {
+    /// Dimensions other than 1 to 4.
+    #[error("dimensions must be 1, 2, 3 or 4, not {0}")]
+    Dims(usize),
+    /// `k` outside 1 to 4.
+    #[error("k (how many nearest points) must be 1 to 4, not {0}")]
+    K(usize),
+    /// Jitter not in `[0, 1]`.
+    #[error("jitter must be a number from 0 to 1, not {0}")]
+    Jitter(f32),
+    /// A Minkowski exponent that is not a finite number of at least 1.
+    #[error("the Minkowski exponent must be a finite number of at least 1, not {0}")]
+    Exponent(f32),
+    /// A period of the wrong length or size.
+    #[error(
+        "the period needs one value per dimension ({dims}), each from 1 to 1048576 cells; got {period:?}"
+    )]
+    Period {
+        /// Number of dimensions.
+        dims: usize,
+        /// What was given.
+        period: Vec<u32>,
+    },
+    /// A point or region with the wrong number of coordinates.
+    #[error("expected {expected} coordinates, got {got}")]
+    Arity {
+        /// Number of dimensions.
+        expected: usize,
+        /// What was given.
+        got: usize,
+    },
+    /// A coordinate that is NaN, infinite or beyond the lattice (|x| >= 2^31 cells).
+    #[error("coordinate {0} is not a finite number within 2^31 cells of the origin")]
+    Coordinate(f64),
+    /// A spacing that is not a positive finite number.
+    #[error("the spacing between samples must be a positive finite number, not {0}")]
+    Spacing(f64),
+    /// A region with no samples or too many.
+    #[error("a region must have 1 to 2^31 samples; {size:?} has {count}")]
+    Size {
+        /// Samples per axis.
+        size: Vec<u32>,
+        /// Their product.
+        count: u128,
+    },
+}
+
+/// A cellular texture's settings, with defaults; [`Cellular::build`] checks them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cellular {
+    /// Number of dimensions, 1 to 4.
+    pub dims: usize,
+    /// How many nearest points (F1..Fk), 1 to 4.
+    pub k: usize,
+    /// How far points stray from the cell centres, 0 to 1.
+    pub jitter: f32,
+    /// Picks one of 2^32 patterns.
+    pub seed: u32,
+    /// What "nearest" means.
+    pub metric: Metric,
+    /// The paper's 3^d search or the exact one.
+    pub search: Search,
+    /// Period in cells per axis, for a tileable texture.
+    pub period: Option<Vec<u32>>,
+}
+
+impl Default for Cellular {
+    fn default() -> Self {
+        Cellular {
+            dims: 2,
+            k: 2,
+            jitter: 1.0,
+            seed: 0,
+            metric: Metric::Euclidean,
+            search: Search::Exact,
+            period: None,
+        }
+    }
+}
+
+impl Cellular {
+    /// Sets the number of dimensions.
+    #[must_use]
+    pub fn dims(mut self, dims: usize) -> Self {
+        self.dims = dims;
+        self
+    }
+    /// Sets how many nearest points are found.
+    #[must_use]
+    pub fn k(mut self, k: usize) -> Self {
+        self.k = k;
+        self
+    }
+    /// Sets the jitter.
+    #[must_use]
+    pub fn jitter(mut self, jitter: f32) -> Self {
+        self.jitter = jitter;
+        self
+    }
+    /// Sets the seed.
+    #[must_use]
+    pub fn seed(mut self, seed: u32) -> Self {
+        self.seed = seed;
+        self
+    }
+    /// Sets the metric.
+    #[must_use]
+    pub fn metric(mut self, metric: Metric) -> Self {
+        self.metric = metric;
+        self
+    }
+    /// Sets the search.
+    #[must_use]
+    pub fn search(mut self, search: Search) -> Self {
+        self.search = search;
+        self
+    }
+    /// Makes the lattice periodic with `period` cells per axis.
+    #[must_use]
+    pub fn period(mut self, period: &[u32]) -> Self {
+        self.period = Some(period.to_vec());
+        self
+    }
+
+    /// Checks the settings and prepares the search.
+    pub fn build(&self) -> Result<Noise, CellularError> {
+        if !(1..=4).contains(&self.dims) {
+            return Err(CellularError::Dims(self.dims));
+        }
+        if !(1..=4).contains(&self.k) {
+            return Err(CellularError::K(self.k));
+        }
+        if !(0.0..=1.0).contains(&self.jitter) {
+            return Err(CellularError::Jitter(self.jitter));
+        }
+        if let Metric::Minkowski(p) = self.metric {
+            if !(p.is_finite() && p >= 1.0) {
+                return Err(CellularError::Exponent(p));
+            }
+        }
+        if let Some(p) = &self.period {
+            if p.len() != self.dims || p.iter().any(|&c| c == 0 || c > 1 << 20) {
+                return Err(CellularError::Period { dims: self.dims, period: p.clone() });
+            }
+        }
+        let plan = Plan::new(self.dims, self.k, self.metric, self.search, self.period.is_some(), self.jitter);
+        let seed = seed_offset::<W32, 4>(Wrapping(self.seed)).0.map(|w| w.0);
+        Ok(Noise { config: self.clone(), plan, seed })
+    }
+}
+
+/// A checked configuration, ready to sample and render.
+#[derive(Clone, Debug)]
+pub struct Noise {
+    config: Cellular,
+    plan: Plan,
+    seed: [u32; 4],
+}
+
+/// The nearest feature points to one sample, nearest first.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// F1..Fk.
+    pub distances: Vec<f32>,
+    /// Feature point minus sample, per point.
+    pub deltas: Vec<Vec<f32>>,
+    /// Gradient of each F_i with respect to the sample position.
+    pub gradients: Vec<Vec<f32>>,
+    /// Cell coordinates of each point.
+    pub cells: Vec<Vec<i32>>,
+    /// 32-bit id of each point's cell.
+    pub ids: Vec<u32>,
+    /// Cellnoise (three values in `[0, 1)`) of each point's cell.
+    pub cellnoise: Vec<[f32; 3]>,
+}
+
+/// A box of samples: `size[a]` samples along axis `a`, `spacing` apart, the first at `origin`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Region {
+    /// The first sample, in cells.
+    pub origin: Vec<f64>,
+    /// Samples per axis.
+    pub size: Vec<u32>,
+    /// Distance between neighbouring samples, in cells.
+    pub spacing: f64,
+}
+
+impl Region {
+    /// A 2D image of `size[0]` x `size[1]` samples.
+    #[must_use]
+    pub fn image(origin: [f64; 2], size: [u32; 2], spacing: f64) -> Self {
+        Region { origin: origin.to_vec(), size: size.to_vec(), spacing }
+    }
+}
+
+/// What [`Noise::render`] returns: per sample (first axis fastest), the `k` distances and ids.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Field {
+    /// Samples per axis.
+    pub size: Vec<u32>,
+    /// Points per sample.
+    pub k: usize,
+    /// F1..Fk of every sample.
+    pub distances: Vec<f32>,
+    /// Cell ids of the k points of every sample.
+    pub ids: Vec<u32>,
+}
+
+/// Calls `$f::<D, N, K>($args)` for the run-time dimension and k (N: the base block's cells).
+macro_rules! by_shape_impl {
+    ($dims:expr, $k:expr, $f:ident($($a:expr),*)) => {
+        match ($dims, $k) {
+            (1, 1) => $f::<1, 3, 1>($($a),*),
+            (1, 2) => $f::<1, 3, 2>($($a),*),
+            (1, 3) => $f::<1, 3, 3>($($a),*),
+            (1, _) => $f::<1, 5, 4>($($a),*),
+            (2, 1) => $f::<2, 9, 1>($($a),*),
+            (2, 2) => $f::<2, 9, 2>($($a),*),
+            (2, 3) => $f::<2, 9, 3>($($a),*),
+            (2, _) => $f::<2, 9, 4>($($a),*),
+            (3, 1) => $f::<3, 27, 1>($($a),*),
+            (3, 2) => $f::<3, 27, 2>($($a),*),
+            (3, 3) => $f::<3, 27, 3>($($a),*),
+            (3, _) => $f::<3, 27, 4>($($a),*),
+            (_, 1) => $f::<4, 81, 1>($($a),*),
+            (_, 2) => $f::<4, 81, 2>($($a),*),
+            (_, 3) => $f::<4, 81, 3>($($a),*),
+            (_, _) => $f::<4, 81, 4>($($a),*),
+        }
+    };
+}
+pub(crate) use by_shape_impl as by_shape;
+
+fn sample_one<const D: usize, const N: usize, const K: usize>(
+    noise: &Noise,
+    cell: &[i32],
+    local: &[f32],
+) -> Sample {
+    let lat = noise.lattice::<f32, D>(Wrapping);
+    let c: Tuple<W32, D> = Tuple::from_fn(|i| Wrapping(cell[i] as u32));
+    let l: Tuple<f32, D> = Tuple::from_fn(|i| local[i]);
+    let f = nearest::<f32, D, N, K>(&noise.plan, &lat, c, l);
+    Sample {
+        distances: f.iter().map(|x| x.distance).collect(),
+        deltas: f.iter().map(|x| x.delta.0.to_vec()).collect(),
+        gradients: f.iter().map(|x| x.gradient(noise.config.metric).0.to_vec()).collect(),
+        cells: f.iter().map(|x| x.cell.0.iter().map(|w| w.0 as i32).collect()).collect(),
+        ids: f.iter().map(|x| x.id.0).collect(),
+        cellnoise: f.iter().map(|x| x.cellnoise().0).collect(),
+    }
+}
+
+impl Noise {
+    /// The settings.
+    #[must_use]
+    pub fn config(&self) -> &Cellular {
+        &self.config
+    }
+    /// The search plan (block sizes, exact radius, network).
+    #[must_use]
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// The lattice parameters for executor `R`, with `u` making its integer constants.
+    fn lattice<R: Real, const D: usize>(&self, u: impl Fn(u32) -> R::U) -> Lattice<R, D> {
+        let period = self.config.period.clone().unwrap_or_else(|| vec![1; D]);
+        Lattice {
+            jitter: R::splat(self.config.jitter),
+            seed: Tuple::from_fn(|i| u(self.seed[i])),
+            period: Tuple::from_fn(|i| R::splat(period[i] as f32)),
+        }
+    }
+
+    /// The seed's per-axis cell offsets (for recorded programs that take them as uniforms).
+    #[must_use]
+    pub fn seed_offsets(&self) -> [u32; 4] {
+        self.seed
+    }
+
+    /// The sample at position `p` (in cells, one coordinate per dimension).
+    pub fn sample(&self, p: &[f64]) -> Result<Sample, CellularError> {
+        self.check_arity(p.len())?;
+        let mut cell = Vec::with_capacity(p.len());
+        let mut local = Vec::with_capacity(p.len());
+        for &x in p {
+            let f = x.floor();
+            if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
+                return Err(CellularError::Coordinate(x));
+            }
+            cell.push(f as i32);
+            local.push(((x - f) as f32).min(1.0 - f32::EPSILON / 2.0));
+        }
+        Ok(self.sample_split(&cell, &local))
+    }
+
+    /// The sample at local offset `local` (each in `[0, 1)`) in the cell `cell`: the exact
+    /// per-point path every renderer agrees with.
+    ///
+    /// # Panics
+    /// If either slice does not have one value per dimension.
+    #[must_use]
+    pub fn sample_split(&self, cell: &[i32], local: &[f32]) -> Sample {
+        assert!(cell.len() == self.config.dims && local.len() == self.config.dims, "one value per dimension");
+        by_shape!(self.config.dims, self.config.k, sample_one(self, cell, local))
+    }
+
+    fn check_arity(&self, n: usize) -> Result<(), CellularError> {
+        if n == self.config.dims {
+            Ok(())
+        } else {
+            Err(CellularError::Arity { expected: self.config.dims, got: n })
+        }
+    }
+
+    /// How region sample `index` (per axis) is split into cell and local offset: `q = frac0 +
+    /// index * spacing` in f32, relative to the region origin's cell, then floor.
+    fn region_axes(&self, region: &Region) -> Result<Vec<(i32, f32)>, CellularError> {
+        self.check_arity(region.origin.len())?;
+        self.check_arity(region.size.len())?;
+        if !(region.spacing.is_finite() && region.spacing > 0.0) {
+            return Err(CellularError::Spacing(region.spacing));
+        }
+        let count: u128 = region.size.iter().map(|&s| s as u128).product();
+        if count == 0 || count > 1 << 31 {
+            return Err(CellularError::Size { size: region.size.clone(), count });
+        }
+        region
+            .origin
+            .iter()
+            .map(|&x| {
+                let f = x.floor();
+                if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
+                    return Err(CellularError::Coordinate(x));
+                }
+                Ok((f as i32, (x - f) as f32))
+            })
+            .collect()
+    }
+
+    /// The cell and local offset of region sample `index` (see [`Noise::render`]).
+    pub fn region_point(
+        &self,
+        region: &Region,
+        index: &[u32],
+    ) -> Result<(Vec<i32>, Vec<f32>), CellularError> {
+        let axes = self.region_axes(region)?;
+        let sp = region.spacing as f32;
+        Ok(axes
+            .iter()
+            .zip(index)
+            .map(|(&(c0, f0), &i)| {
+                let q = f0 + i as f32 * sp;
+                let fl = q.floor();
+                ((c0 as u32).wrapping_add(sem_i32(fl)) as i32, q - fl)
+            })
+            .unzip())
+    }
+
+    /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes. Sample
+    /// `i` is exactly [`Noise::sample_split`] at [`Noise::region_point`]`(region, i)`, whatever
+    /// the thread count.
+    pub fn render(&self, region: &Region) -> Result<Field, CellularError> {
+        let axes = self.region_axes(region)?;
+        let k = self.config.k;
+        let row = region.size[0] as usize;
+        let rows = region.size[1..].iter().map(|&s| s as usize).product::<usize>();
+        let mut distances = vec![0.0f32; row * rows * k];
+        let mut ids = vec![0u32; row * rows * k];
+        let sp = region.spacing as f32;
+        distances.par_chunks_mut(row * k).zip(ids.par_chunks_mut(row * k)).enumerate().for_each(
+            |(r, (d, id))| {
+                let mut rest = r;
+                let mut cell = [0i32; 4];
+                let mut local = [0f32; 4];
+                for a in 1..self.config.dims {
+                    let n = region.size[a] as usize;
+                    let i = (rest % n) as u32;
+                    rest /= n;
+                    let q = axes[a].1 + i as f32 * sp;
+                    let fl = q.floor();
+                    cell[a] = (axes[a].0 as u32).wrapping_add(sem_i32(fl)) as i32;
+                    local[a] = q - fl;
+                }
+                let job = Row { noise: self, x0: axes[0], sp, cell, local, d, id };
+                by_shape!(self.config.dims, k, run_row(job))
+            },
+        );
+        Ok(Field { size: region.size.clone(), k, distances, ids })
+    }
+}
+
+/// `floor(q) as i32` as the lanes compute it.
+fn sem_i32(fl: f32) -> u32 {
+    <f32 as Real>::to_i32(fl).0
+}
+
+/// One row of a region: axis 0 varies, the other axes are fixed.
+struct Row<'a> {
+    noise: &'a Noise,
+    x0: (i32, f32),
+    sp: f32,
+    cell: [i32; 4],
+    local: [f32; 4],
+    d: &'a mut [f32],
+    id: &'a mut [u32],
+}
+
+fn run_row<const D: usize, const N: usize, const K: usize>(row: Row<'_>) {
+    dispatch(RowKernel::<D, N, K>(row));
+}
+
+struct RowKernel<'a, const D: usize, const N: usize, const K: usize>(Row<'a>);
+
+impl<const D: usize, const N: usize, const K: usize> LaneKernel for RowKernel<'_, D, N, K> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        let Row { noise, x0, sp, cell, local, d, id } = self.0;
+        let lat = noise.lattice::<F32x16, D>(U32x16::splat);
+        let n = d.len() / K;
+        let mut i = 0;
+        while i < n {
+            let q = F32x16::ramp(i as f32) * sp + x0.1;
+            let fl = q.floor();
+            let c: Tuple<U32x16, D> = Tuple::from_fn(|a| {
+                if a == 0 { U32x16::splat(x0.0 as u32) + fl.to_i32() } else { U32x16::splat(cell[a] as u32) }
+            });
+            let l: Tuple<F32x16, D> =
+                Tuple::from_fn(|a| if a == 0 { q - fl } else { F32x16::splat(local[a]) });
+            let f = nearest::<F32x16, D, N, K>(&noise.plan, &lat, c, l);
+            let m = (n - i).min(16);
+            for lane in 0..m {
+                for (kk, feat) in f.iter().enumerate() {
+                    d[(i + lane) * K + kk] = feat.distance.0[lane];
+                    id[(i + lane) * K + kk] = feat.id.0[lane];
+                }
+            }
+            i += 16;
+        }
+    }
+}

@@ -1,0 +1,83 @@
+//! A brute-force reference: every cell within radius 3 of the sample, fully sorted. Slow, and
+//! simple enough to trust: radius 3 holds the true F1..F4 in 1D-3D (a point outside is at
+//! least 3 away, and F4 never exceeds about 2.5). The tests hold the exact search to it, and
+//! `examples/exactness.rs` measures the paper's search against it.
+
+use std::num::Wrapping;
+
+use worley_shade::{Tuple, W32};
+
+use crate::basis::{Lattice, feature_at};
+use crate::exact::{Plan, Search};
+use crate::noise::Noise;
+
+/// A small deterministic generator (xorshift) for sample positions.
+#[derive(Clone, Debug)]
+pub struct Rng(pub u64);
+impl Rng {
+    /// The next 64 random bits.
+    pub fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    /// A float in `[0, 1)`.
+    pub fn unit(&mut self) -> f32 {
+        (self.next() >> 40) as f32 / (1u64 << 24) as f32
+    }
+    /// A cell coordinate in `[-1000, 1000]`.
+    pub fn cell(&mut self) -> i32 {
+        (self.next() % 2001) as i32 - 1000
+    }
+}
+
+/// The `k` nearest distances and ids by brute force over the radius-3 block.
+#[must_use]
+pub fn brute<const D: usize>(noise: &Noise, cell: [i32; D], local: [f32; D]) -> Vec<(f32, u32)> {
+    let c = noise.config();
+    let plan = Plan::new(D, 1, c.metric, Search::Paper, c.period.is_some(), c.jitter);
+    let seed = noise.seed_offsets();
+    let period = c.period.clone().unwrap_or_else(|| vec![1; D]);
+    let lat = Lattice::<f32, D> {
+        jitter: c.jitter,
+        seed: Tuple::from_fn(|i| Wrapping(seed[i])),
+        period: Tuple::from_fn(|i| period[i] as f32),
+    };
+    let cell_t: Tuple<W32, D> = Tuple::from_fn(|i| Wrapping(cell[i] as u32));
+    let local_t: Tuple<f32, D> = Tuple(local);
+    let mut all: Vec<(f32, f32, u32)> = (0..7usize.pow(D as u32))
+        .map(|n| {
+            let mut rest = n;
+            let o: [i32; D] = std::array::from_fn(|_| {
+                let v = (rest % 7) as i32 - 3;
+                rest /= 7;
+                v
+            });
+            let (key, f) = feature_at(&plan, &lat, cell_t, local_t, o);
+            (key, f.distance, f.id.0)
+        })
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all.iter().take(c.k).map(|&(_, d, id)| (d, id)).collect()
+}
+
+/// Mismatches of `noise` against the oracle over `n` random samples: F_i counted as wrong
+/// when its distance differs.
+#[must_use]
+pub fn mismatches<const D: usize>(noise: &Noise, n: usize, seed: u64) -> Vec<usize> {
+    let mut rng = Rng(seed);
+    let mut wrong = vec![0; noise.config().k];
+    for _ in 0..n {
+        let cell: [i32; D] = std::array::from_fn(|_| rng.cell());
+        let local: [f32; D] = std::array::from_fn(|_| rng.unit());
+        let got = noise.sample_split(&cell, &local);
+        let want = brute::<D>(noise, cell, local);
+        for (i, w) in want.iter().enumerate() {
+            if got.distances[i] != w.0 {
+                wrong[i] += 1;
+            }
+        }
+    }
+    wrong
+}

@@ -1,0 +1,37 @@
+//! The exact search against the brute-force oracle, and the paper's search's misses.
+
+use worley_cellular::oracle::mismatches;
+use worley_cellular::{Cellular, Metric, Noise, Search};
+
+fn noise(dims: usize, jitter: f32, search: Search) -> Noise {
+    Cellular::default().dims(dims).k(4).jitter(jitter).search(search).seed(7).build().unwrap()
+}
+
+#[test]
+fn exact_search_matches_the_oracle_everywhere() {
+    for jitter in [1.0, 2.0 / 3.0, 0.5] {
+        let two = mismatches::<2>(&noise(2, jitter, Search::Exact), 200_000, 1);
+        assert_eq!(two, vec![0; 4], "2D, jitter {jitter}");
+        let three = mismatches::<3>(&noise(3, jitter, Search::Exact), 20_000, 2);
+        assert_eq!(three, vec![0; 4], "3D, jitter {jitter}");
+    }
+    let one = mismatches::<1>(&noise(1, 1.0, Search::Exact), 50_000, 3);
+    assert_eq!(one, vec![0; 4], "1D");
+    for metric in [Metric::Manhattan, Metric::Chebyshev, Metric::Minkowski(3.0)] {
+        let n = Cellular::default().k(4).metric(metric).build().unwrap();
+        assert_eq!(mismatches::<2>(&n, 20_000, 4), vec![0; 4], "{metric:?}");
+    }
+}
+
+#[test]
+fn the_papers_search_misses_at_full_jitter() {
+    // Literature and simulation: about 3e-2 of 2D samples get a wrong F4 at jitter 1.
+    let wrong = mismatches::<2>(&noise(2, 1.0, Search::Paper), 20_000, 5);
+    let rate = wrong[3] as f64 / 20_000.0;
+    assert!((0.01..0.06).contains(&rate), "F4 mismatch rate {rate}");
+    assert!(wrong[0] <= wrong[1] && wrong[1] <= wrong[2] && wrong[2] <= wrong[3], "{wrong:?}");
+    // At jitter 1/2 the 3x3 block is provably enough in 2D for F1 and F2 (up to 2/3), not for
+    // F3 and F4 (up to 0.325).
+    let wrong = mismatches::<2>(&noise(2, 0.5, Search::Paper), 20_000, 6);
+    assert_eq!(&wrong[..2], &[0, 0]);
+}

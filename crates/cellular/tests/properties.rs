@@ -1,0 +1,188 @@
+//! Laws of the basis functions, as property tests.
+
+use proptest::prelude::*;
+use worley_cellular::{Cellular, CellularError, Metric, Region, Search};
+
+fn metric() -> impl Strategy<Value = Metric> {
+    prop_oneof![
+        Just(Metric::Euclidean),
+        Just(Metric::SquaredEuclidean),
+        Just(Metric::Manhattan),
+        Just(Metric::Chebyshev),
+        Just(Metric::Minkowski(3.0)),
+    ]
+}
+
+fn point(dims: usize) -> impl Strategy<Value = Vec<f64>> {
+    prop::collection::vec(-1000.0f64..1000.0, dims)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn distances_are_sorted_and_match_the_deltas(dims in 1usize..=4, m in metric(), j in 0.0f32..=1.0, p in point(4)) {
+        let noise = Cellular::default().dims(dims).k(4).metric(m).jitter(j).build().unwrap();
+        let s = noise.sample(&p[..dims]).unwrap();
+        for w in s.distances.windows(2) {
+            prop_assert!(w[0] <= w[1], "{:?}", s.distances);
+        }
+        for (d, delta) in s.distances.iter().zip(&s.deltas) {
+            let v: Vec<f64> = delta.iter().map(|&x| x as f64).collect();
+            let want = m.norm_f64(&v);
+            let want = if m == Metric::SquaredEuclidean { want * want } else { want };
+            prop_assert!((*d as f64 - want).abs() <= 1e-5 * want.max(1.0), "{d} vs {want}");
+        }
+        // The nearest cell is the cell of the feature point: cell + 0.5 + jitter (u - 0.5).
+        for (cell, delta) in s.cells.iter().zip(&s.deltas) {
+            for a in 0..dims {
+                let x = p[a] + delta[a] as f64 - cell[a] as f64;
+                prop_assert!((0.5 - j as f64 / 2.0 - 1e-3..=0.5 + j as f64 / 2.0 + 1e-3).contains(&x), "axis {a}: {x}");
+            }
+        }
+    }
+
+    #[test]
+    fn periodic_lattices_repeat_exactly(dims in 1usize..=3, p in point(3), period in prop::collection::vec(1u32..9, 3), shift in prop::collection::vec(-3i32..4, 3)) {
+        let noise = Cellular::default().dims(dims).k(3).period(&period[..dims]).build().unwrap();
+        let cell: Vec<i32> = p[..dims].iter().map(|x| x.floor() as i32).collect();
+        let local: Vec<f32> = p[..dims].iter().map(|x| (x - x.floor()) as f32).collect();
+        let moved: Vec<i32> = (0..dims).map(|a| cell[a] + shift[a] * period[a] as i32).collect();
+        let a = noise.sample_split(&cell, &local);
+        let b = noise.sample_split(&moved, &local);
+        prop_assert_eq!(&a, &b);
+        for cell in &a.cells {
+            for (axis, &c) in cell.iter().enumerate() {
+                prop_assert!((0..period[axis] as i32).contains(&c), "axis {axis}: {c}");
+            }
+        }
+    }
+
+    #[test]
+    fn gradients_are_the_derivatives(dims in 2usize..=3, m in metric(), p in point(3)) {
+        let noise = Cellular::default().dims(dims).k(2).metric(m).jitter(0.8).build().unwrap();
+        let s = noise.sample(&p[..dims]).unwrap();
+        // Away from cell borders (where F1 changes which point it measures) and kinks.
+        let h = 1e-3;
+        prop_assume!(s.distances[1] - s.distances[0] > 0.05);
+        prop_assume!(s.deltas[0].iter().all(|d| d.abs() > 0.02));
+        if m == Metric::Chebyshev {
+            let mut a: Vec<f32> = s.deltas[0].iter().map(|d| d.abs()).collect();
+            a.sort_by(f32::total_cmp);
+            prop_assume!(a[dims - 1] - a[dims - 2] > 0.02);
+        }
+        for axis in 0..dims {
+            let mut hi = p[..dims].to_vec();
+            let mut lo = p[..dims].to_vec();
+            hi[axis] += h;
+            lo[axis] -= h;
+            let fd = (noise.sample(&hi).unwrap().distances[0] as f64 - noise.sample(&lo).unwrap().distances[0] as f64) / (2.0 * h);
+            let g = s.gradients[0][axis] as f64;
+            prop_assert!((fd - g).abs() < 2e-2 * g.abs().max(1.0), "{m:?} axis {axis}: analytic {g}, finite difference {fd}");
+        }
+    }
+
+    #[test]
+    fn cellnoise_is_constant_over_a_cell(p in point(2), q in 0.0f64..1.0) {
+        let noise = Cellular::default().k(1).build().unwrap();
+        let a = noise.sample(&p).unwrap();
+        let b = noise.sample(&[p[0] + q * 1e-3, p[1]]).unwrap();
+        if a.ids[0] == b.ids[0] {
+            prop_assert_eq!(a.cellnoise[0], b.cellnoise[0]);
+            prop_assert_eq!(&a.cells[0], &b.cells[0]);
+        }
+        prop_assert!(a.cellnoise[0].iter().all(|v| (0.0..1.0).contains(v)));
+    }
+}
+
+#[test]
+fn far_from_the_origin_is_as_sharp_as_near_it() {
+    let noise = Cellular::default().k(1).build().unwrap();
+    // The same local offsets in a cell a million cells out: distinct, smoothly varying values.
+    let near: Vec<f32> =
+        (0..64).map(|i| noise.sample_split(&[5, 5], &[i as f32 / 64.0, 0.5]).distances[0]).collect();
+    let far: Vec<f32> =
+        (0..64).map(|i| noise.sample_split(&[1_000_005, 5], &[i as f32 / 64.0, 0.5]).distances[0]).collect();
+    for v in [&near, &far] {
+        let distinct = v.windows(2).filter(|w| w[0] != w[1]).count();
+        assert!(distinct > 60, "{v:?}");
+    }
+}
+
+#[test]
+fn renders_agree_with_the_per_point_path_and_across_thread_counts() {
+    for dims in 1..=4 {
+        let noise = Cellular::default().dims(dims).k(3).jitter(0.9).seed(11).build().unwrap();
+        let size: Vec<u32> = [37, 5, 3, 2][..dims].to_vec();
+        let region = Region {
+            origin: vec![-3.3, 1e6 + 0.25, 7.0, -2.0][..dims].to_vec(),
+            size: size.clone(),
+            spacing: 0.173,
+        };
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| noise.render(&region).unwrap());
+        let two = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap()
+            .install(|| noise.render(&region).unwrap());
+        assert_eq!(one, two);
+        let total: usize = size.iter().map(|&s| s as usize).product();
+        for i in (0..total).step_by(7) {
+            let mut rest = i;
+            let index: Vec<u32> = size
+                .iter()
+                .map(|&s| {
+                    let v = rest % s as usize;
+                    rest /= s as usize;
+                    v as u32
+                })
+                .collect();
+            let (cell, local) = noise.region_point(&region, &index).unwrap();
+            let s = noise.sample_split(&cell, &local);
+            for k in 0..3 {
+                assert_eq!(
+                    one.distances[i * 3 + k].to_bits(),
+                    s.distances[k].to_bits(),
+                    "dims {dims}, sample {i}"
+                );
+                assert_eq!(one.ids[i * 3 + k], s.ids[k]);
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_settings_are_typed_errors_with_clear_messages() {
+    let cases: Vec<(Cellular, &str)> = vec![
+        (Cellular::default().dims(5), "dimensions must be 1, 2, 3 or 4, not 5"),
+        (Cellular::default().k(0), "k (how many nearest points) must be 1 to 4, not 0"),
+        (Cellular::default().jitter(f32::NAN), "jitter must be a number from 0 to 1, not NaN"),
+        (Cellular::default().jitter(1.5), "jitter must be a number from 0 to 1, not 1.5"),
+        (
+            Cellular::default().metric(Metric::Minkowski(0.5)),
+            "the Minkowski exponent must be a finite number of at least 1, not 0.5",
+        ),
+        (
+            Cellular::default().period(&[4, 0]),
+            "the period needs one value per dimension (2), each from 1 to 1048576 cells; got [4, 0]",
+        ),
+        (
+            Cellular::default().period(&[4]),
+            "the period needs one value per dimension (2), each from 1 to 1048576 cells; got [4]",
+        ),
+    ];
+    for (c, msg) in cases {
+        assert_eq!(c.build().unwrap_err().to_string(), msg);
+    }
+    let n = Cellular::default().build().unwrap();
+    assert_eq!(n.sample(&[1.0]).unwrap_err(), CellularError::Arity { expected: 2, got: 1 });
+    assert!(matches!(n.sample(&[f64::NAN, 0.0]), Err(CellularError::Coordinate(_))));
+    assert!(matches!(n.sample(&[1e12, 0.0]), Err(CellularError::Coordinate(_))));
+    assert!(matches!(n.render(&Region::image([0.0, 0.0], [0, 4], 1.0)), Err(CellularError::Size { .. })));
+    assert!(matches!(n.render(&Region::image([0.0, 0.0], [4, 4], -1.0)), Err(CellularError::Spacing(_))));
+    assert_eq!(Cellular::default().search(Search::Paper).build().unwrap().plan().exact_radius, 1);
+}

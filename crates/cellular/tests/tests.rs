@@ -1,0 +1,5 @@
+//! Integration tests of worley-cellular.
+
+mod executors;
+mod oracle;
+mod properties;

@@ -5,12 +5,12 @@
 //! SIMD kernel and (recorded) the GPU shader. A sample is given as an integer cell and a local
 //! offset in it, so precision does not depend on the distance from the origin.
 
-use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint};
+use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array};
 
 use crate::exact::Plan;
 use crate::hash::cell_hash;
 use crate::metric::Metric;
-use crate::network::Keyed;
+use crate::network::{Keyed, Selection};
 
 /// The run-time parameters of the lattice (uniforms on the GPU).
 #[derive(Clone, Copy, Debug)]
@@ -52,44 +52,83 @@ impl<R: Real, const D: usize> Feature<R, D> {
     }
 }
 
-/// A candidate feature point as it travels through the network: its key and its payload.
+/// A candidate feature point as it travels through the network: its key, and its cell's
+/// offset from the sample's cell packed 4 bits per axis (biased by 8). The payload of the `k`
+/// winners is rebuilt from the offset afterwards, which costs less than carrying it through
+/// every comparator.
 #[derive(Clone, Copy, Debug)]
-pub struct Candidate<R: Real, const D: usize> {
+pub struct Candidate<R: Real> {
     key: R,
-    delta: Tuple<R, D>,
-    cell: Tuple<R::U, D>,
-    id: R::U,
+    tag: R::U,
 }
 
-impl<R: Real, const D: usize> Keyed<R> for Candidate<R, D> {
+impl<R: Real> Keyed<R> for Candidate<R> {
     #[inline(always)]
     fn key(&self) -> R {
         self.key
     }
     #[inline(always)]
     fn select(m: R::M, a: Self, b: Self) -> Self {
-        Candidate {
-            key: R::select(m, a.key, b.key),
-            delta: Tuple::select_all(m, a.delta, b.delta),
-            cell: a.cell.zip_map(b.cell, |x, y| R::U::select(m, x, y)),
-            id: R::U::select(m, a.id, b.id),
-        }
+        Candidate { key: R::select(m, a.key, b.key), tag: R::U::select(m, a.tag, b.tag) }
     }
 }
 
-impl<R: Real, const D: usize> Bundle<R> for Candidate<R, D> {
+impl<R: Real> Bundle<R> for Candidate<R> {
     #[inline(always)]
     fn zip(self, o: Self, z: &mut impl LeafZip<R>) -> Self {
-        Candidate {
-            key: self.key.zip(o.key, z),
-            delta: self.delta.zip(o.delta, z),
-            cell: self.cell.zip(o.cell, z),
-            id: self.id.zip(o.id, z),
-        }
+        Candidate { key: self.key.zip(o.key, z), tag: self.tag.zip(o.tag, z) }
     }
 }
 
-/// The candidate in the cell at `offset` from the sample's cell.
+/// Packs a cell offset (each component in `[-7, 7]`) into a tag.
+#[inline(always)]
+fn pack<const D: usize>(offset: [i32; D]) -> u32 {
+    let mut t = 0u32;
+    for (a, &o) in offset.iter().enumerate() {
+        t |= ((o + 8) as u32) << (4 * a);
+    }
+    t
+}
+
+/// The feature point of the cell at offset `o` (also given as floats, `of`) from the sample's
+/// cell: the one definition both the candidates and the winners are computed by.
+#[inline(always)]
+fn feature<R: Real, const D: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    cell: Tuple<R::U, D>,
+    local: Tuple<R, D>,
+    o: Tuple<R::U, D>,
+    of: Tuple<R, D>,
+) -> (R, Feature<R, D>) {
+    let mut c: Tuple<R::U, D> = Tuple::from_fn(
+        #[inline(always)]
+        |i| cell.0[i] + o.0[i],
+    );
+    if plan.periodic {
+        // Wrap into [0, period): exact in f32 for |cell| < 2^24.
+        c = Tuple::from_fn(
+            #[inline(always)]
+            |i| {
+                let f = R::from_i32(c.0[i]);
+                let p = lat.period.0[i];
+                (f - p * (f / p).floor()).to_i32()
+            },
+        );
+    }
+    let (u, id) = cell_hash::<R, D>(Tuple::from_fn(
+        #[inline(always)]
+        |i| c.0[i] + lat.seed.0[i],
+    ));
+    let delta: Tuple<R, D> = Tuple::from_fn(
+        #[inline(always)]
+        |i| (lat.jitter * (u.0[i] - 0.5) + (of.0[i] + 0.5)) - local.0[i],
+    );
+    let key = plan.metric.key(delta);
+    (key, Feature { distance: plan.metric.distance(key), delta, cell: c, id })
+}
+
+/// The candidate in the cell at the constant `offset`.
 #[inline(always)]
 fn candidate<R: Real, const D: usize>(
     plan: &Plan,
@@ -97,24 +136,40 @@ fn candidate<R: Real, const D: usize>(
     cell: Tuple<R::U, D>,
     local: Tuple<R, D>,
     offset: [i32; D],
-) -> Candidate<R, D> {
-    let mut c: Tuple<R::U, D> = Tuple::from_fn(|i| cell.0[i] + R::U::splat(offset[i] as u32));
-    if plan.periodic {
-        // Wrap into [0, period): exact in f32 for |cell| < 2^24.
-        c = Tuple::from_fn(|i| {
-            let f = R::from_i32(c.0[i]);
-            let p = lat.period.0[i];
-            (f - p * (f / p).floor()).to_i32()
-        });
-    }
-    let (u, id) = cell_hash::<R, D>(Tuple::from_fn(|i| c.0[i] + lat.seed.0[i]));
-    let delta: Tuple<R, D> =
-        Tuple::from_fn(|i| (lat.jitter * (u.0[i] - 0.5) + (offset[i] as f32 + 0.5)) - local.0[i]);
-    Candidate { key: plan.metric.key(delta), delta, cell: c, id }
+) -> Candidate<R> {
+    let o = Tuple::from_fn(
+        #[inline(always)]
+        |i| R::U::splat(offset[i] as u32),
+    );
+    let of = Tuple::from_fn(
+        #[inline(always)]
+        |i| R::splat(offset[i] as f32),
+    );
+    Candidate { key: feature(plan, lat, cell, local, o, of).0, tag: R::U::splat(pack(offset)) }
 }
 
-/// The feature point of the cell at `offset` from the sample's cell, unsorted: the building
-/// block of the search, public for brute-force oracles.
+/// The feature point a winning candidate stands for.
+#[inline(always)]
+fn winner<R: Real, const D: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    cell: Tuple<R::U, D>,
+    local: Tuple<R, D>,
+    c: Candidate<R>,
+) -> Feature<R, D> {
+    let o: Tuple<R::U, D> = Tuple::from_fn(
+        #[inline(always)]
+        |a| (c.tag.shr(4 * a as u32) & R::U::splat(15)) - R::U::splat(8),
+    );
+    let of = o.map(
+        #[inline(always)]
+        |x| R::from_i32(x),
+    );
+    feature(plan, lat, cell, local, o, of).1
+}
+
+/// The feature point of the cell at `offset` from the sample's cell, with its key: the
+/// building block of the search, public for brute-force oracles.
 #[inline(always)]
 #[must_use]
 pub fn feature_at<R: Real, const D: usize>(
@@ -124,16 +179,14 @@ pub fn feature_at<R: Real, const D: usize>(
     local: Tuple<R, D>,
     offset: [i32; D],
 ) -> (R, Feature<R, D>) {
-    let c = candidate(plan, lat, cell, local, offset);
-    (c.key, Feature { distance: plan.metric.distance(c.key), delta: c.delta, cell: c.cell, id: c.id })
+    let o = Tuple::from_fn(|i| R::U::splat(offset[i] as u32));
+    let of = Tuple::from_fn(|i| R::splat(offset[i] as f32));
+    feature(plan, lat, cell, local, o, of)
 }
 
 /// Inserts `c` into the sorted list `best` (a bubble pass of `K` comparators).
 #[inline(always)]
-fn insert<R: Real, const D: usize, const K: usize>(
-    best: [Candidate<R, D>; K],
-    c: Candidate<R, D>,
-) -> [Candidate<R, D>; K] {
+fn insert<R: Real, const K: usize>(best: [Candidate<R>; K], c: Candidate<R>) -> [Candidate<R>; K] {
     let mut best = best;
     let mut carry = c;
     for slot in best.iter_mut() {
@@ -152,7 +205,10 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
     let h = (R::one() - jitter) * 0.5;
     let zero = R::zero();
     // Distance along each axis to the nearest box among the cells in the block.
-    let inside: Tuple<R, D> = local.map(|l| (h - l).max(l - (R::one() - h)).max(zero));
+    let inside: Tuple<R, D> = local.map(
+        #[inline(always)]
+        |l| (h - l).max(l - (R::one() - h)).max(zero),
+    );
     let mut best = R::splat(f32::INFINITY);
     for i in 0..D {
         let l = local.0[i];
@@ -177,16 +233,26 @@ pub fn nearest<R: Real, const D: usize, const N: usize, const K: usize>(
     local: Tuple<R, D>,
 ) -> [Feature<R, D>; K] {
     assert!(N == plan.base_cells() && K == plan.k, "N and K are the plan's block size and k");
-    let r0 = plan.base_radius as i32;
-    let offsets: [[i32; D]; N] = std::array::from_fn(|n| block_offset::<D>(n, r0));
-    let cands: Tuple<Candidate<R, D>, N> = Tuple::from_fn(|n| candidate(plan, lat, cell, local, offsets[n]));
-    let sorted = plan.network.apply(cands);
-    let mut best: [Candidate<R, D>; K] = std::array::from_fn(|k| sorted.0[k]);
+    let r0 = block_radius(D, N);
+    let offsets: [[i32; D]; N] = array(
+        #[inline(always)]
+        |n| block_offset::<D>(n, r0),
+    );
+    let cands: Tuple<Candidate<R>, N> = Tuple::from_fn(
+        #[inline(always)]
+        |n| candidate(plan, lat, cell, local, offsets[n]),
+    );
+    let sorted = Selection::<N, K>::NETWORK.apply(cands);
+    let mut best: [Candidate<R>; K] = array(
+        #[inline(always)]
+        |k| sorted.0[k],
+    );
     if plan.exact_radius > plan.base_radius {
         let bound = outside_key(plan.metric, lat.jitter, local, plan.base_radius as f32);
         let unsure = best[K - 1].key.gt(bound);
         best = R::lazy_select(
             unsure,
+            #[inline(always)]
             || {
                 let mut wide = best;
                 for o in plan.ring_offsets::<D>() {
@@ -197,18 +263,34 @@ pub fn nearest<R: Real, const D: usize, const N: usize, const K: usize>(
             best,
         );
     }
-    best.map(|c| Feature { distance: plan.metric.distance(c.key), delta: c.delta, cell: c.cell, id: c.id })
+    array(
+        #[inline(always)]
+        |k| winner(plan, lat, cell, local, best[k]),
+    )
+}
+
+/// The radius `r` of a block of `n = (2r+1)^d` cells, as a constant.
+const fn block_radius(d: usize, n: usize) -> i32 {
+    let mut w: usize = 1;
+    while w.pow(d as u32) < n {
+        w += 2;
+    }
+    (w as i32 - 1) / 2
 }
 
 /// The `n`-th offset of the `(2r+1)^D` block, first axis fastest.
+#[inline(always)]
 pub(crate) fn block_offset<const D: usize>(n: usize, r: i32) -> [i32; D] {
     let w = (2 * r + 1) as usize;
     let mut rest = n;
-    std::array::from_fn(|_| {
-        let o = (rest % w) as i32 - r;
-        rest /= w;
-        o
-    })
+    array(
+        #[inline(always)]
+        |_| {
+            let o = (rest % w) as i32 - r;
+            rest /= w;
+            o
+        },
+    )
 }
 
 /// Splits a float position into cell (two's-complement bits) and local offset in `[0, 1)`.
@@ -216,5 +298,11 @@ pub(crate) fn block_offset<const D: usize>(n: usize, r: i32) -> [i32; D] {
 #[must_use]
 pub fn split<R: Real, const D: usize>(p: Tuple<R, D>) -> (Tuple<R::U, D>, Tuple<R, D>) {
     let f = p.floor();
-    (f.map(|x| x.to_i32()), p - f)
+    (
+        f.map(
+            #[inline(always)]
+            |x| x.to_i32(),
+        ),
+        p - f,
+    )
 }

@@ -29,7 +29,6 @@
 //! lazy region.
 
 use crate::metric::Metric;
-use crate::network::Network;
 
 /// How the nearest feature points are searched.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -56,8 +55,6 @@ pub struct Plan {
     pub base_radius: u32,
     /// Number of nearest points searched for.
     pub k: usize,
-    /// The selection network over the base block.
-    pub network: Network,
     /// Radius that makes the search exact (equal to `base_radius` when nothing more is needed
     /// or the search is [`Search::Paper`]).
     pub exact_radius: u32,
@@ -99,14 +96,12 @@ impl Plan {
             })
             .filter(|o| o.iter().any(|c| c.abs() > b))
             .collect();
-        let network = Network::selection((2 * base_radius + 1).pow(dims as u32), k);
         Plan {
             metric,
             periodic,
             dims,
             base_radius: base_radius as u32,
             k,
-            network,
             exact_radius: exact_radius as u32,
             ring,
         }
@@ -126,7 +121,7 @@ impl Plan {
 
     /// The offsets of the wider search's extra cells.
     pub fn ring_offsets<const D: usize>(&self) -> impl Iterator<Item = [i32; D]> + '_ {
-        self.ring.iter().map(|o| std::array::from_fn(|i| o[i]))
+        self.ring.iter().map(|o| worley_shade::array(|i| o[i]))
     }
 }
 

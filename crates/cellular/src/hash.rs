@@ -2,7 +2,7 @@
 //! for GPU Rendering", JCGT 2020), with wrapping `u32` arithmetic only, so every executor —
 //! scalar, lanes, WGSL — gets the same bits.
 
-use worley_shade::{Real, Tuple, Uint};
+use worley_shade::{Real, Tuple, Uint, array};
 
 const MUL: u32 = 1_664_525;
 const ADD: u32 = 1_013_904_223;
@@ -11,11 +11,17 @@ const ADD: u32 = 1_013_904_223;
 #[inline(always)]
 #[must_use]
 pub fn pcg3d<U: Uint>(v: [U; 3]) -> [U; 3] {
-    let mut v = v.map(|x| x * U::splat(MUL) + U::splat(ADD));
+    let mut v: [U; _] = array(
+        #[inline(always)]
+        |i| v[i] * U::splat(MUL) + U::splat(ADD),
+    );
     v[0] = v[0] + v[1] * v[2];
     v[1] = v[1] + v[2] * v[0];
     v[2] = v[2] + v[0] * v[1];
-    v = v.map(|x| x ^ x.shr(16));
+    v = array(
+        #[inline(always)]
+        |i| v[i] ^ v[i].shr(16),
+    );
     v[0] = v[0] + v[1] * v[2];
     v[1] = v[1] + v[2] * v[0];
     v[2] = v[2] + v[0] * v[1];
@@ -26,12 +32,18 @@ pub fn pcg3d<U: Uint>(v: [U; 3]) -> [U; 3] {
 #[inline(always)]
 #[must_use]
 pub fn pcg4d<U: Uint>(v: [U; 4]) -> [U; 4] {
-    let mut v = v.map(|x| x * U::splat(MUL) + U::splat(ADD));
+    let mut v: [U; _] = array(
+        #[inline(always)]
+        |i| v[i] * U::splat(MUL) + U::splat(ADD),
+    );
     v[0] = v[0] + v[1] * v[3];
     v[1] = v[1] + v[2] * v[0];
     v[2] = v[2] + v[0] * v[1];
     v[3] = v[3] + v[1] * v[2];
-    v = v.map(|x| x ^ x.shr(16));
+    v = array(
+        #[inline(always)]
+        |i| v[i] ^ v[i].shr(16),
+    );
     v[0] = v[0] + v[1] * v[3];
     v[1] = v[1] + v[2] * v[0];
     v[2] = v[2] + v[0] * v[1];
@@ -55,20 +67,44 @@ pub fn cell_hash<R: Real, const D: usize>(cell: Tuple<R::U, D>) -> (Tuple<R, D>,
     match D {
         1 => {
             let h = pcg3d([cell.0[0], k(0x632b_e59b), k(0x85eb_ca6b)]);
-            (Tuple::from_fn(|i| unit::<R>(h[i])), h[1])
+            (
+                Tuple::from_fn(
+                    #[inline(always)]
+                    |i| unit::<R>(h[i]),
+                ),
+                h[1],
+            )
         }
         2 => {
             let h = pcg3d([cell.0[0], cell.0[1], k(0x632b_e59b)]);
-            (Tuple::from_fn(|i| unit::<R>(h[i])), h[2])
+            (
+                Tuple::from_fn(
+                    #[inline(always)]
+                    |i| unit::<R>(h[i]),
+                ),
+                h[2],
+            )
         }
         3 => {
             let h = pcg4d([cell.0[0], cell.0[1], cell.0[2], k(0x632b_e59b)]);
-            (Tuple::from_fn(|i| unit::<R>(h[i])), h[3])
+            (
+                Tuple::from_fn(
+                    #[inline(always)]
+                    |i| unit::<R>(h[i]),
+                ),
+                h[3],
+            )
         }
         _ => {
             let h = pcg4d([cell.0[0], cell.0[1], cell.0[2], cell.0[3]]);
             let id = (h[0] ^ h[2].shr(15)) * k(0x9e37_79b9) + (h[1] ^ h[3].shl(7));
-            (Tuple::from_fn(|i| unit::<R>(h[i])), id)
+            (
+                Tuple::from_fn(
+                    #[inline(always)]
+                    |i| unit::<R>(h[i]),
+                ),
+                id,
+            )
         }
     }
 }
@@ -80,7 +116,10 @@ pub fn cell_hash<R: Real, const D: usize>(cell: Tuple<R::U, D>) -> (Tuple<R, D>,
 pub fn seed_offset<U: Uint, const D: usize>(seed: U) -> Tuple<U, D> {
     let h = pcg4d([seed, U::splat(0x2545_f491), U::splat(0x9e37_79b9), U::splat(0x7f4a_7c15)]);
     // Keep offsets below 2^20 so cell coordinates stay exact in f32 (periodic wrapping).
-    Tuple::from_fn(|i| h[i % 4].shr(12))
+    Tuple::from_fn(
+        #[inline(always)]
+        |i| h[i % 4].shr(12),
+    )
 }
 
 /// Three random values in `[0, 1)` constant over the cell with id `id` (for tile colours).
@@ -88,7 +127,10 @@ pub fn seed_offset<U: Uint, const D: usize>(seed: U) -> Tuple<U, D> {
 #[must_use]
 pub fn cellnoise<R: Real>(id: R::U) -> Tuple<R, 3> {
     let h = pcg3d([id, id ^ R::U::splat(0x5bd1_e995), R::U::splat(0x27d4_eb2f)]);
-    Tuple::from_fn(|i| unit::<R>(h[i]))
+    Tuple::from_fn(
+        #[inline(always)]
+        |i| unit::<R>(h[i]),
+    )
 }
 
 #[cfg(test)]

@@ -44,9 +44,19 @@ impl Metric {
             Metric::Manhattan => d.abs().sum(),
             Metric::Chebyshev => {
                 let a = d.abs();
-                (1..D).fold(a.0[0], |m, i| m.max(a.0[i]))
+                (1..D).fold(
+                    a.0[0],
+                    #[inline(always)]
+                    |m, i| m.max(a.0[i]),
+                )
             }
-            Metric::Minkowski(p) => d.abs().map(|x| x.pow(R::splat(p))).sum(),
+            Metric::Minkowski(p) => d
+                .abs()
+                .map(
+                    #[inline(always)]
+                    |x| x.pow(R::splat(p)),
+                )
+                .sum(),
         }
     }
 
@@ -66,12 +76,34 @@ impl Metric {
     #[must_use]
     pub fn norm_f64(self, d: &[f64]) -> f64 {
         match self {
-            Metric::Euclidean | Metric::SquaredEuclidean => d.iter().map(|x| x * x).sum::<f64>().sqrt(),
-            Metric::Manhattan => d.iter().map(|x| x.abs()).sum(),
-            Metric::Chebyshev => d.iter().fold(0.0, |m, x| m.max(x.abs())),
-            Metric::Minkowski(p) => {
-                d.iter().map(|x| x.abs().powf(p as f64)).sum::<f64>().powf(1.0 / p as f64)
-            }
+            Metric::Euclidean | Metric::SquaredEuclidean => d
+                .iter()
+                .map(
+                    #[inline(always)]
+                    |x| x * x,
+                )
+                .sum::<f64>()
+                .sqrt(),
+            Metric::Manhattan => d
+                .iter()
+                .map(
+                    #[inline(always)]
+                    |x| x.abs(),
+                )
+                .sum(),
+            Metric::Chebyshev => d.iter().fold(
+                0.0,
+                #[inline(always)]
+                |m, x| m.max(x.abs()),
+            ),
+            Metric::Minkowski(p) => d
+                .iter()
+                .map(
+                    #[inline(always)]
+                    |x| x.abs().powf(p as f64),
+                )
+                .sum::<f64>()
+                .powf(1.0 / p as f64),
         }
     }
 
@@ -85,21 +117,34 @@ impl Metric {
         match self {
             Metric::Euclidean => -d / dist.max(R::splat(1e-30)),
             Metric::SquaredEuclidean => d * R::splat(-2.0),
-            Metric::Manhattan => d.map(|x| -x.signum()),
+            Metric::Manhattan => d.map(
+                #[inline(always)]
+                |x| -x.signum(),
+            ),
             Metric::Chebyshev => {
                 let a = d.abs();
-                let m = (1..D).fold(a.0[0], |m, i| m.max(a.0[i]));
+                let m = (1..D).fold(
+                    a.0[0],
+                    #[inline(always)]
+                    |m, i| m.max(a.0[i]),
+                );
                 // The first axis that attains the maximum.
                 let mut taken = R::zero();
-                Tuple::from_fn(|i| {
-                    let hit = a.0[i].ge(m) & taken.eq(R::zero());
-                    taken = R::select(hit, R::one(), taken);
-                    R::select(hit, -d.0[i].signum(), R::zero())
-                })
+                Tuple::from_fn(
+                    #[inline(always)]
+                    |i| {
+                        let hit = a.0[i].ge(m) & taken.eq(R::zero());
+                        taken = R::select(hit, R::one(), taken);
+                        R::select(hit, -d.0[i].signum(), R::zero())
+                    },
+                )
             }
             Metric::Minkowski(p) => {
                 let inv = dist.max(R::splat(1e-30)).recip();
-                d.map(|x| -(x.abs() * inv).pow(R::splat(p - 1.0)) * x.signum())
+                d.map(
+                    #[inline(always)]
+                    |x| -(x.abs() * inv).pow(R::splat(p - 1.0)) * x.signum(),
+                )
             }
         }
     }

@@ -1,14 +1,16 @@
 //! Comparator networks: sorting and selection, applied as swizzles over long tuples.
 //!
 //! A network is a list of layers; each layer is a set of disjoint comparators `(i, j)`,
-//! `i < j`, that put the smaller key at `i`. As in the paper, a layer is applied to a whole
-//! long tuple at once: one swizzle fetches every slot's partner, and each slot keeps the
-//! smaller (low slot) or larger (high slot) of itself and its partner, payload and all. No
-//! data-dependent branch exists: the same code runs in SIMD lanes and in a shader.
+//! `i < j`, that put the smaller key at `i`. As in the paper, a layer acts on a whole long
+//! tuple at once: the swizzle of its low slots and the swizzle of their partners are compared,
+//! and each pair keeps the smaller at the low slot and the larger at the high one, payload and
+//! all. No data-dependent branch exists: the same code runs in SIMD lanes and in a shader.
 //!
-//! [`Network::sorting`] is Batcher's odd-even merge sort (any length); [`Network::selection`]
-//! keeps only the comparators that decide the first `k` outputs, or uses `k` insertion passes
-//! when that is smaller. Both are checked by the 0-1 principle in the tests.
+//! Networks are built by `const fn`s, so the one the search uses is a compile-time constant:
+//! after inlining, every swizzle index is known and the whole network compiles to straight-line
+//! compare-and-blend code. [`Network::sorting`] is Batcher's odd-even merge sort (any length);
+//! [`Network::selection`] keeps only the comparators that decide the first `k` outputs, or uses
+//! `k` insertion passes when that is smaller. Both are checked by the 0-1 principle.
 
 use worley_shade::{Real, Tuple};
 
@@ -31,130 +33,196 @@ impl<R: Real> Keyed<R> for R {
     }
 }
 
-/// A comparator network over `n` slots.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// Most slots a network can have.
+pub const MAX_SLOTS: usize = 128;
+const MAX_COMPARATORS: usize = 1024;
+const MAX_LAYERS: usize = 256;
+
+/// A comparator network over at most [`MAX_SLOTS`] slots, in layers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Network {
     n: usize,
-    layers: Vec<Vec<(usize, usize)>>,
+    pairs: [(u8, u8); MAX_COMPARATORS],
+    count: usize,
+    /// One past the last comparator of each layer.
+    ends: [u16; MAX_LAYERS],
+    depth: usize,
 }
 
 impl Network {
+    const fn empty(n: usize) -> Network {
+        assert!(n <= MAX_SLOTS, "too many slots for a network");
+        Network { n, pairs: [(0, 0); MAX_COMPARATORS], count: 0, ends: [0; MAX_LAYERS], depth: 0 }
+    }
+
+    /// Packs a sequence of comparators into layers, each as early as its slots allow.
+    const fn layered(n: usize, seq: &[(u8, u8); MAX_COMPARATORS], len: usize) -> Network {
+        let mut ready = [0usize; MAX_SLOTS];
+        let mut layer_of = [0usize; MAX_COMPARATORS];
+        let mut depth = 0;
+        let mut c = 0;
+        while c < len {
+            let (i, j) = (seq[c].0 as usize, seq[c].1 as usize);
+            let l = if ready[i] > ready[j] { ready[i] } else { ready[j] };
+            layer_of[c] = l;
+            ready[i] = l + 1;
+            ready[j] = l + 1;
+            if l + 1 > depth {
+                depth = l + 1;
+            }
+            c += 1;
+        }
+        assert!(depth <= MAX_LAYERS, "network too deep");
+        let mut net = Network::empty(n);
+        let mut l = 0;
+        while l < depth {
+            let mut c = 0;
+            while c < len {
+                if layer_of[c] == l {
+                    net.pairs[net.count] = seq[c];
+                    net.count += 1;
+                }
+                c += 1;
+            }
+            net.ends[l] = net.count as u16;
+            l += 1;
+        }
+        net.depth = depth;
+        net
+    }
+
     /// Batcher's odd-even merge sort of `n` slots.
     #[must_use]
-    pub fn sorting(n: usize) -> Network {
-        let p2 = n.next_power_of_two();
-        let mut comparators = Vec::new();
+    pub const fn sorting(n: usize) -> Network {
+        let mut p2 = 1;
+        while p2 < n {
+            p2 *= 2;
+        }
+        let mut seq = [(0u8, 0u8); MAX_COMPARATORS];
+        let mut len = 0;
         // Knuth's formulation of Batcher's merge exchange: rounds p, k, j.
         let mut p = 1;
         while p < p2 {
             let mut k = p;
             while k >= 1 {
-                let mut layer = Vec::new();
                 let mut j = k % p;
                 while j + k < p2 {
-                    for i in 0..k.min(p2 - j - k) {
+                    let mut i = 0;
+                    while i < k && i < p2 - j - k {
                         let (a, b) = (i + j, i + j + k);
+                        // Slots at n and beyond would hold +inf: comparators there never swap.
                         if a / (2 * p) == b / (2 * p) && b < n {
-                            // Slots at n and beyond would hold +inf: comparators there never swap.
-                            layer.push((a, b));
+                            seq[len] = (a as u8, b as u8);
+                            len += 1;
                         }
+                        i += 1;
                     }
                     j += 2 * k;
                 }
-                comparators.push(layer);
                 k /= 2;
             }
             p *= 2;
         }
-        Network { n, layers: comparators.into_iter().filter(|l| !l.is_empty()).collect() }.compacted()
+        Network::layered(n, &seq, len)
     }
 
     /// A network whose first `k` outputs are the `k` smallest of `n` inputs, in order (the
     /// other outputs hold the rest in no order).
     #[must_use]
-    pub fn selection(n: usize, k: usize) -> Network {
-        let k = k.min(n);
+    pub const fn selection(n: usize, k: usize) -> Network {
+        let k = if k < n { k } else { n };
         let pruned = Network::sorting(n).pruned(k);
         let insertion = Network::insertion(n, k);
-        if insertion.comparators() < pruned.comparators() { insertion } else { pruned }
+        if insertion.count < pruned.count { insertion } else { pruned }
     }
 
     /// Sorts the first `k` slots, then bubbles each further slot into them.
-    fn insertion(n: usize, k: usize) -> Network {
-        let mut seq: Vec<(usize, usize)> = Vec::new();
-        for layer in Network::sorting(k).layers {
-            seq.extend(layer);
+    const fn insertion(n: usize, k: usize) -> Network {
+        let head = Network::sorting(k);
+        let mut seq = [(0u8, 0u8); MAX_COMPARATORS];
+        let mut len = 0;
+        while len < head.count {
+            seq[len] = head.pairs[len];
+            len += 1;
         }
-        for m in k..n {
-            seq.push((k - 1, m));
-            for i in (0..k - 1).rev() {
-                seq.push((i, i + 1));
+        let mut m = k;
+        while m < n {
+            seq[len] = ((k - 1) as u8, m as u8);
+            len += 1;
+            let mut i = k - 1;
+            while i > 0 {
+                seq[len] = ((i - 1) as u8, i as u8);
+                len += 1;
+                i -= 1;
             }
+            m += 1;
         }
-        Network::from_sequence(n, &seq)
+        Network::layered(n, &seq, len)
     }
 
     /// Only the comparators that can change the first `k` outputs.
-    fn pruned(&self, k: usize) -> Network {
-        let mut needed: Vec<bool> = (0..self.n).map(|i| i < k).collect();
-        let mut layers: Vec<Vec<(usize, usize)>> = Vec::new();
-        for layer in self.layers.iter().rev() {
-            let keep: Vec<(usize, usize)> =
-                layer.iter().copied().filter(|&(i, j)| needed[i] || needed[j]).collect();
-            for &(i, j) in &keep {
+    const fn pruned(&self, k: usize) -> Network {
+        let mut needed = [false; MAX_SLOTS];
+        let mut s = 0;
+        while s < k {
+            needed[s] = true;
+            s += 1;
+        }
+        let mut keep = [false; MAX_COMPARATORS];
+        let mut c = self.count;
+        while c > 0 {
+            c -= 1;
+            let (i, j) = (self.pairs[c].0 as usize, self.pairs[c].1 as usize);
+            if needed[i] || needed[j] {
+                keep[c] = true;
                 needed[i] = true;
                 needed[j] = true;
             }
-            layers.push(keep);
         }
-        layers.reverse();
-        Network { n: self.n, layers: layers.into_iter().filter(|l| !l.is_empty()).collect() }
-    }
-
-    /// Packs a sequence of comparators into layers, each as early as its slots allow.
-    fn from_sequence(n: usize, seq: &[(usize, usize)]) -> Network {
-        let mut ready = vec![0usize; n];
-        let mut layers: Vec<Vec<(usize, usize)>> = Vec::new();
-        for &(i, j) in seq {
-            let l = ready[i].max(ready[j]);
-            if layers.len() <= l {
-                layers.resize(l + 1, Vec::new());
+        let mut seq = [(0u8, 0u8); MAX_COMPARATORS];
+        let mut len = 0;
+        let mut c = 0;
+        while c < self.count {
+            if keep[c] {
+                seq[len] = self.pairs[c];
+                len += 1;
             }
-            layers[l].push((i, j));
-            ready[i] = l + 1;
-            ready[j] = l + 1;
+            c += 1;
         }
-        Network { n, layers }
-    }
-
-    fn compacted(self) -> Network {
-        let seq: Vec<(usize, usize)> = self.layers.into_iter().flatten().collect();
-        Network::from_sequence(self.n, &seq)
+        Network::layered(self.n, &seq, len)
     }
 
     /// Number of slots.
     #[must_use]
-    pub fn len(&self) -> usize {
+    pub const fn len(&self) -> usize {
         self.n
     }
     /// Whether the network has no slots.
     #[must_use]
-    pub fn is_empty(&self) -> bool {
+    pub const fn is_empty(&self) -> bool {
         self.n == 0
     }
     /// Number of comparators.
     #[must_use]
-    pub fn comparators(&self) -> usize {
-        self.layers.iter().map(Vec::len).sum()
+    pub const fn comparators(&self) -> usize {
+        self.count
     }
-    /// The layers (each a set of disjoint comparators).
+    /// Number of layers.
     #[must_use]
-    pub fn layers(&self) -> &[Vec<(usize, usize)>] {
-        &self.layers
+    pub const fn depth(&self) -> usize {
+        self.depth
+    }
+    /// The comparators of layer `l`.
+    #[must_use]
+    pub fn layer(&self, l: usize) -> &[(u8, u8)] {
+        let start = if l == 0 { 0 } else { self.ends[l - 1] as usize };
+        &self.pairs[start..self.ends[l] as usize]
     }
 
-    /// Runs the network on a long tuple: per layer, one swizzle to the partners and a
-    /// compare-select per slot.
+    /// Runs the network on a long tuple, layer by layer. A layer is the paper's pair of
+    /// swizzles (the low slots and their partners) and a compare-select; since its comparators
+    /// are disjoint, it is written back slot pair by slot pair, which is the same result
+    /// without copying the untouched slots.
     ///
     /// # Panics
     /// If `N` is not the network's length.
@@ -163,28 +231,25 @@ impl Network {
     pub fn apply<R: Real, T: Keyed<R>, const N: usize>(&self, t: Tuple<T, N>) -> Tuple<T, N> {
         assert_eq!(N, self.n, "network length");
         let mut t = t;
-        for layer in &self.layers {
-            let mut partner: [usize; N] = std::array::from_fn(|i| i);
-            let mut low = [false; N];
-            for &(i, j) in layer {
-                partner[i] = j;
-                partner[j] = i;
-                low[i] = true;
-            }
-            let other = t.swizzle(partner);
-            t = Tuple::from_fn(|s| {
-                if partner[s] == s {
-                    return t.0[s];
-                }
+        for l in 0..self.depth {
+            for &(i, j) in self.layer(l) {
+                let (lo, hi) = (t.0[i as usize], t.0[j as usize]);
                 // Swap where the pair is out of order: the high slot's key is below the low's.
-                let (mine, theirs) = (t.0[s], other.0[s]);
-                let out_of_order =
-                    if low[s] { theirs.key().lt(mine.key()) } else { mine.key().lt(theirs.key()) };
-                T::select(out_of_order, theirs, mine)
-            });
+                let swap = hi.key().lt(lo.key());
+                t.0[i as usize] = T::select(swap, hi, lo);
+                t.0[j as usize] = T::select(swap, lo, hi);
+            }
         }
         t
     }
+}
+
+/// The selection network of `K` out of `N`, as a compile-time constant.
+pub struct Selection<const N: usize, const K: usize>;
+
+impl<const N: usize, const K: usize> Selection<N, K> {
+    /// The network.
+    pub const NETWORK: Network = Network::selection(N, K);
 }
 
 #[cfg(test)]
@@ -193,8 +258,9 @@ mod tests {
 
     fn run(net: &Network, v: &[u32]) -> Vec<u32> {
         let mut v = v.to_vec();
-        for layer in net.layers() {
-            for &(i, j) in layer {
+        for l in 0..net.depth() {
+            for &(i, j) in net.layer(l) {
+                let (i, j) = (i as usize, j as usize);
                 if v[j] < v[i] {
                     v.swap(i, j);
                 }
@@ -221,12 +287,14 @@ mod tests {
         for n in 1..=16 {
             let net = Network::sorting(n);
             assert!(zero_one_holds(&net, n), "n = {n}");
-            assert!(net.layers().iter().all(|l| {
+            for l in 0..net.depth() {
                 let mut seen = vec![false; n];
-                l.iter().all(|&(i, j)| {
-                    i < j && !std::mem::replace(&mut seen[i], true) && !std::mem::replace(&mut seen[j], true)
-                })
-            }));
+                for &(i, j) in net.layer(l) {
+                    assert!(i < j && !seen[i as usize] && !seen[j as usize], "layers are disjoint");
+                    seen[i as usize] = true;
+                    seen[j as usize] = true;
+                }
+            }
         }
         assert_eq!(Network::sorting(8).comparators(), 19);
     }
@@ -241,5 +309,16 @@ mod tests {
             }
         }
         assert_eq!(Network::selection(9, 1).comparators(), 8, "a minimum over 9 needs 8");
+    }
+
+    #[test]
+    fn the_search_networks_fit() {
+        // The shapes the basis functions use: n = 3, 5, 9, 27, 81; k up to 4.
+        for n in [3, 5, 9, 27, 81] {
+            for k in 1..=4.min(n) {
+                let net = Network::selection(n, k);
+                assert!(net.comparators() > 0 && net.comparators() < MAX_COMPARATORS);
+            }
+        }
     }
 }

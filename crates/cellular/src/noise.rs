@@ -159,7 +159,10 @@ impl Cellular {
             }
         }
         let plan = Plan::new(self.dims, self.k, self.metric, self.search, self.period.is_some(), self.jitter);
-        let seed = seed_offset::<W32, 4>(Wrapping(self.seed)).0.map(|w| w.0);
+        let seed = seed_offset::<W32, 4>(Wrapping(self.seed)).0.map(
+            #[inline(always)]
+            |w| w.0,
+        );
         Ok(Noise { config: self.clone(), plan, seed })
     }
 }
@@ -252,16 +255,67 @@ fn sample_one<const D: usize, const N: usize, const K: usize>(
     local: &[f32],
 ) -> Sample {
     let lat = noise.lattice::<f32, D>(Wrapping);
-    let c: Tuple<W32, D> = Tuple::from_fn(|i| Wrapping(cell[i] as u32));
-    let l: Tuple<f32, D> = Tuple::from_fn(|i| local[i]);
+    let c: Tuple<W32, D> = Tuple::from_fn(
+        #[inline(always)]
+        |i| Wrapping(cell[i] as u32),
+    );
+    let l: Tuple<f32, D> = Tuple::from_fn(
+        #[inline(always)]
+        |i| local[i],
+    );
     let f = nearest::<f32, D, N, K>(&noise.plan, &lat, c, l);
     Sample {
-        distances: f.iter().map(|x| x.distance).collect(),
-        deltas: f.iter().map(|x| x.delta.0.to_vec()).collect(),
-        gradients: f.iter().map(|x| x.gradient(noise.config.metric).0.to_vec()).collect(),
-        cells: f.iter().map(|x| x.cell.0.iter().map(|w| w.0 as i32).collect()).collect(),
-        ids: f.iter().map(|x| x.id.0).collect(),
-        cellnoise: f.iter().map(|x| x.cellnoise().0).collect(),
+        distances: f
+            .iter()
+            .map(
+                #[inline(always)]
+                |x| x.distance,
+            )
+            .collect(),
+        deltas: f
+            .iter()
+            .map(
+                #[inline(always)]
+                |x| x.delta.0.to_vec(),
+            )
+            .collect(),
+        gradients: f
+            .iter()
+            .map(
+                #[inline(always)]
+                |x| x.gradient(noise.config.metric).0.to_vec(),
+            )
+            .collect(),
+        cells: f
+            .iter()
+            .map(
+                #[inline(always)]
+                |x| {
+                    x.cell
+                        .0
+                        .iter()
+                        .map(
+                            #[inline(always)]
+                            |w| w.0 as i32,
+                        )
+                        .collect()
+                },
+            )
+            .collect(),
+        ids: f
+            .iter()
+            .map(
+                #[inline(always)]
+                |x| x.id.0,
+            )
+            .collect(),
+        cellnoise: f
+            .iter()
+            .map(
+                #[inline(always)]
+                |x| x.cellnoise().0,
+            )
+            .collect(),
     }
 }
 
@@ -282,8 +336,14 @@ impl Noise {
         let period = self.config.period.clone().unwrap_or_else(|| vec![1; D]);
         Lattice {
             jitter: R::splat(self.config.jitter),
-            seed: Tuple::from_fn(|i| u(self.seed[i])),
-            period: Tuple::from_fn(|i| R::splat(period[i] as f32)),
+            seed: Tuple::from_fn(
+                #[inline(always)]
+                |i| u(self.seed[i]),
+            ),
+            period: Tuple::from_fn(
+                #[inline(always)]
+                |i| R::splat(period[i] as f32),
+            ),
         }
     }
 
@@ -336,20 +396,30 @@ impl Noise {
         if !(region.spacing.is_finite() && region.spacing > 0.0) {
             return Err(CellularError::Spacing(region.spacing));
         }
-        let count: u128 = region.size.iter().map(|&s| s as u128).product();
+        let count: u128 = region
+            .size
+            .iter()
+            .map(
+                #[inline(always)]
+                |&s| s as u128,
+            )
+            .product();
         if count == 0 || count > 1 << 31 {
             return Err(CellularError::Size { size: region.size.clone(), count });
         }
         region
             .origin
             .iter()
-            .map(|&x| {
-                let f = x.floor();
-                if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
-                    return Err(CellularError::Coordinate(x));
-                }
-                Ok((f as i32, (x - f) as f32))
-            })
+            .map(
+                #[inline(always)]
+                |&x| {
+                    let f = x.floor();
+                    if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
+                        return Err(CellularError::Coordinate(x));
+                    }
+                    Ok((f as i32, (x - f) as f32))
+                },
+            )
             .collect()
     }
 
@@ -364,11 +434,14 @@ impl Noise {
         Ok(axes
             .iter()
             .zip(index)
-            .map(|(&(c0, f0), &i)| {
-                let q = f0 + i as f32 * sp;
-                let fl = q.floor();
-                ((c0 as u32).wrapping_add(sem_i32(fl)) as i32, q - fl)
-            })
+            .map(
+                #[inline(always)]
+                |(&(c0, f0), &i)| {
+                    let q = f0 + i as f32 * sp;
+                    let fl = q.floor();
+                    ((c0 as u32).wrapping_add(sem_i32(fl)) as i32, q - fl)
+                },
+            )
             .unzip())
     }
 
@@ -379,7 +452,13 @@ impl Noise {
         let axes = self.region_axes(region)?;
         let k = self.config.k;
         let row = region.size[0] as usize;
-        let rows = region.size[1..].iter().map(|&s| s as usize).product::<usize>();
+        let rows = region.size[1..]
+            .iter()
+            .map(
+                #[inline(always)]
+                |&s| s as usize,
+            )
+            .product::<usize>();
         let mut distances = vec![0.0f32; row * rows * k];
         let mut ids = vec![0u32; row * rows * k];
         let sp = region.spacing as f32;
@@ -438,11 +517,20 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for RowKernel<'_
         while i < n {
             let q = F32x16::ramp(i as f32) * sp + x0.1;
             let fl = q.floor();
-            let c: Tuple<U32x16, D> = Tuple::from_fn(|a| {
-                if a == 0 { U32x16::splat(x0.0 as u32) + fl.to_i32() } else { U32x16::splat(cell[a] as u32) }
-            });
-            let l: Tuple<F32x16, D> =
-                Tuple::from_fn(|a| if a == 0 { q - fl } else { F32x16::splat(local[a]) });
+            let c: Tuple<U32x16, D> = Tuple::from_fn(
+                #[inline(always)]
+                |a| {
+                    if a == 0 {
+                        U32x16::splat(x0.0 as u32) + fl.to_i32()
+                    } else {
+                        U32x16::splat(cell[a] as u32)
+                    }
+                },
+            );
+            let l: Tuple<F32x16, D> = Tuple::from_fn(
+                #[inline(always)]
+                |a| if a == 0 { q - fl } else { F32x16::splat(local[a]) },
+            );
             let f = nearest::<F32x16, D, N, K>(&noise.plan, &lat, c, l);
             let m = (n - i).min(16);
             for lane in 0..m {

@@ -16,7 +16,7 @@ use crate::noise::Noise;
 pub struct Rng(pub u64);
 impl Rng {
     /// The next 64 random bits.
-    pub fn next(&mut self) -> u64 {
+    pub fn bits(&mut self) -> u64 {
         self.0 ^= self.0 << 13;
         self.0 ^= self.0 >> 7;
         self.0 ^= self.0 << 17;
@@ -24,11 +24,11 @@ impl Rng {
     }
     /// A float in `[0, 1)`.
     pub fn unit(&mut self) -> f32 {
-        (self.next() >> 40) as f32 / (1u64 << 24) as f32
+        (self.bits() >> 40) as f32 / (1u64 << 24) as f32
     }
     /// A cell coordinate in `[-1000, 1000]`.
     pub fn cell(&mut self) -> i32 {
-        (self.next() % 2001) as i32 - 1000
+        (self.bits() % 2001) as i32 - 1000
     }
 }
 

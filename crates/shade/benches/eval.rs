@@ -42,10 +42,10 @@ fn f1<R: Real>(p: Vec2<R>) -> R {
     best.sqrt()
 }
 
-const N: usize = 256 * 256;
+const N: usize = 512 * 512;
 
 fn points() -> (Vec<f32>, Vec<f32>) {
-    (0..N).map(|i| ((i % 256) as f32 * 0.0625, (i / 256) as f32 * 0.0625)).unzip()
+    (0..N).map(|i| ((i % 512) as f32 * 0.03125, (i / 512) as f32 * 0.03125)).unzip()
 }
 
 struct Native<'a>(&'a [f32], &'a [f32], &'a mut [f32]);

@@ -20,9 +20,9 @@ use crate::lanes::{LaneKernel, dispatch};
 use crate::values::{Column, Grid, UniformValues};
 
 /// Samples per batch: each instruction loops over this many lanes.
-pub const BATCH: usize = 128;
+pub const BATCH: usize = 256;
 /// Batches per parallel task.
-const BATCHES_PER_TASK: usize = 16;
+const BATCHES_PER_TASK: usize = 8;
 
 type Slot = u32;
 
@@ -285,19 +285,13 @@ impl Evaluator {
         self.check_uniforms(uniforms)?;
         let cols: Vec<&[u32]> = inputs.iter().map(|c| c.words.as_slice()).collect();
         let task = BATCH * BATCHES_PER_TASK;
-        let parts: Vec<Vec<Vec<u32>>> = (0..n.div_ceil(task))
-            .into_par_iter()
-            .map(|t| {
-                let range = t * task..((t + 1) * task).min(n);
-                dispatch(Chunk { ev: self, inputs: &cols, uniforms: uniforms.words(), range })
-            })
-            .collect();
-        Ok(self
-            .output_types
-            .iter()
-            .enumerate()
-            .map(|(k, &ty)| Column { ty, words: parts.iter().flat_map(|p| p[k].iter().copied()).collect() })
-            .collect())
+        let mut outs: Vec<Vec<u32>> = self.output_types.iter().map(|_| vec![0u32; n]).collect();
+        let targets: Vec<Target> = outs.iter_mut().map(|o| Target(o.as_mut_ptr())).collect();
+        (0..n.div_ceil(task)).into_par_iter().for_each(|t| {
+            let range = t * task..((t + 1) * task).min(n);
+            dispatch(Chunk { ev: self, inputs: &cols, uniforms: uniforms.words(), outputs: &targets, range });
+        });
+        Ok(self.output_types.iter().zip(outs).map(|(&ty, words)| Column { ty, words }).collect())
     }
 
     /// Evaluates the program at every point of `grid`, the input `position` taking the point
@@ -358,19 +352,28 @@ impl Evaluator {
     }
 }
 
+/// Where a task writes one output column: the column's start. Tasks write disjoint ranges.
+struct Target(*mut u32);
+// SAFETY: the pointer is only written through in `Chunk::run`, by one task per sample range,
+// while the column it points into outlives the parallel loop.
+unsafe impl Send for Target {}
+// SAFETY: as above: concurrent tasks write disjoint ranges.
+unsafe impl Sync for Target {}
+
 /// One task: a range of samples evaluated batch by batch under [`dispatch`].
 struct Chunk<'a> {
     ev: &'a Evaluator,
     inputs: &'a [&'a [u32]],
     uniforms: &'a [u32],
+    outputs: &'a [Target],
     range: std::ops::Range<usize>,
 }
 
 impl LaneKernel for Chunk<'_> {
-    type Output = Vec<Vec<u32>>;
+    type Output = ();
 
     #[inline(always)]
-    fn run(self) -> Vec<Vec<u32>> {
+    fn run(self) {
         let ev = self.ev;
         let mut regs = vec![[0u32; BATCH]; ev.slots.max(1)];
         for &(s, w) in &ev.constants {
@@ -379,18 +382,18 @@ impl LaneKernel for Chunk<'_> {
         for &(s, i) in &ev.uniforms {
             regs[s as usize] = [self.uniforms[i]; BATCH];
         }
-        let len = self.range.len();
-        let mut out: Vec<Vec<u32>> = ev.outputs.iter().map(|_| Vec::with_capacity(len)).collect();
         let mut start = self.range.start;
         while start < self.range.end {
             let count = BATCH.min(self.range.end - start);
             run_batch(ev, &mut regs, self.inputs, start, count);
-            for (o, &s) in out.iter_mut().zip(&ev.outputs) {
-                o.extend_from_slice(&regs[s as usize][..count]);
+            for (o, &s) in self.outputs.iter().zip(&ev.outputs) {
+                // SAFETY: `start + count <= n`, the column's length, and no other task writes
+                // this range.
+                let dst = unsafe { std::slice::from_raw_parts_mut(o.0.add(start), count) };
+                dst.copy_from_slice(&regs[s as usize][..count]);
             }
             start += count;
         }
-        out
     }
 }
 

@@ -53,9 +53,14 @@
 //!
 //! ## Speed of the interpreter
 //!
-//! `cargo bench -p worley-shade` compares [`Evaluator`] with the native lanes on one
-//! program of about 300 ops (a hash and a 3x3 minimum search); the measured ratio is in the
-//! README of the repository.
+//! `cargo bench -p worley-shade --bench eval` runs [`Evaluator`] and the native lanes on one
+//! recorded program of 251 ops (a PCG hash of 3x3 cells and a minimum search) over 512x512
+//! points. Measured on the 2-core AVX-512 development machine (a noisy VM: runs vary by 20% or
+//! more): native lanes, one thread, 1.04 ms (4.0 ns per sample); `eval`, one thread, 5.7 ms;
+//! `eval` on both cores, 2.8 ms. The interpreter is 5.4x the native code on one thread (an
+//! earlier run on 256x256 points gave 3.2x); the goal is 3x, and the next steps are
+//! instructions with immediate constant operands, and superinstructions
+//! for the hash's `mul`/`add`/`xor`/`shr` chains.
 
 pub mod algebra;
 mod error;
@@ -79,5 +84,5 @@ pub use ir::{Op, Program, ScalarType, Uniform, UniformKind};
 pub use lanes::{F32x16, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on};
 pub use real::{Bundle, LeafZip, Mask, Real, Uint, W32};
 pub use record::{PortValue, RecBool, RecF32, RecLeaf, RecU32, Recorder};
-pub use tuple::{Tuple, Vec2, Vec3, Vec4};
+pub use tuple::{Tuple, Vec2, Vec3, Vec4, array};
 pub use values::{Column, Grid, UniformValues};

@@ -279,11 +279,13 @@ macro_rules! leaf_bundles {
 }
 pub(crate) use leaf_bundles;
 
-impl<R: Real, B: Bundle<R>, const N: usize> Bundle<R> for [B; N] {
+impl<R: Real, B: Bundle<R> + Copy, const N: usize> Bundle<R> for [B; N] {
     #[inline(always)]
     fn zip(self, other: Self, z: &mut impl LeafZip<R>) -> Self {
-        let mut other = other.into_iter();
-        self.map(|a| a.zip(other.next().expect("arrays of equal length"), z))
+        crate::tuple::array(
+            #[inline(always)]
+            |i| self[i].zip(other[i], z),
+        )
     }
 }
 

@@ -5,9 +5,26 @@
 //! an index array of any length (a permutation, a repeat, a subset); after inlining, or in a
 //! recording where each component is its own scalar, it costs nothing at run time.
 
+use std::mem::MaybeUninit;
 use std::ops::{Add, Div, Index, Mul, Neg, Sub};
 
 use crate::real::{Bundle, LeafZip, Mask, Real};
+
+/// `[f(0), f(1), ..., f(N - 1)]`, always inlined.
+///
+/// `std::array::from_fn` and `<[T; N]>::map` go through closures the compiler does not always
+/// inline; in lane code that puts each element behind a call compiled for the baseline
+/// instruction set (see [`crate::lanes`]). This loop stays in the caller.
+#[inline(always)]
+pub fn array<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
+    let mut out = [MaybeUninit::<T>::uninit(); N];
+    for (i, slot) in out.iter_mut().enumerate() {
+        *slot = MaybeUninit::new(f(i));
+    }
+    // SAFETY: every element was written above, and `[MaybeUninit<T>; N]` has the layout of
+    // `[T; N]`.
+    unsafe { std::mem::transmute_copy(&out) }
+}
 
 /// `N` values of type `T`; element-wise arithmetic when `T` is a [`Real`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +42,7 @@ impl<T: Copy, const N: usize> Tuple<T, N> {
     #[inline(always)]
     #[must_use]
     pub fn from_fn(f: impl FnMut(usize) -> T) -> Self {
-        Tuple(std::array::from_fn(f))
+        Tuple(array(f))
     }
     /// Every component `v`.
     #[inline(always)]
@@ -36,14 +53,20 @@ impl<T: Copy, const N: usize> Tuple<T, N> {
     /// Applies `f` to every component.
     #[inline(always)]
     #[must_use]
-    pub fn map<U: Copy>(self, f: impl FnMut(T) -> U) -> Tuple<U, N> {
-        Tuple(self.0.map(f))
+    pub fn map<U: Copy>(self, mut f: impl FnMut(T) -> U) -> Tuple<U, N> {
+        Tuple(array(
+            #[inline(always)]
+            |i| f(self.0[i]),
+        ))
     }
     /// Applies `f` to matching components of `self` and `o`.
     #[inline(always)]
     #[must_use]
     pub fn zip_map<U: Copy, V: Copy>(self, o: Tuple<U, N>, mut f: impl FnMut(T, U) -> V) -> Tuple<V, N> {
-        Tuple::from_fn(|i| f(self.0[i], o.0[i]))
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| f(self.0[i], o.0[i]),
+        )
     }
     /// The components at `idx`, in that order: any length, repeats allowed.
     ///
@@ -52,21 +75,36 @@ impl<T: Copy, const N: usize> Tuple<T, N> {
     #[inline(always)]
     #[must_use]
     pub fn swizzle<const M: usize>(self, idx: [usize; M]) -> Tuple<T, M> {
-        Tuple(idx.map(|i| self.0[i]))
+        Tuple(array(
+            #[inline(always)]
+            |k| self.0[idx[k]],
+        ))
     }
     /// `self` followed by `o`; `R` must be `N + M` (checked at compile time).
     #[inline(always)]
     #[must_use]
     pub fn join<const M: usize, const R: usize>(self, o: Tuple<T, M>) -> Tuple<T, R> {
         const { assert!(R == N + M, "join: the result length must be the sum of the lengths") };
-        Tuple::from_fn(|i| if i < N { self.0[i] } else { o.0[i - N] })
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| if i < N { self.0[i] } else { o.0[i - N] },
+        )
     }
     /// The first `A` and the last `B` components; `A + B` must be `N` (checked at compile time).
     #[inline(always)]
     #[must_use]
     pub fn split<const A: usize, const B: usize>(self) -> (Tuple<T, A>, Tuple<T, B>) {
         const { assert!(A + B == N, "split: the parts must add up to the length") };
-        (Tuple::from_fn(|i| self.0[i]), Tuple::from_fn(|i| self.0[A + i]))
+        (
+            Tuple::from_fn(
+                #[inline(always)]
+                |i| self.0[i],
+            ),
+            Tuple::from_fn(
+                #[inline(always)]
+                |i| self.0[A + i],
+            ),
+        )
     }
     /// The first component.
     #[inline(always)]
@@ -193,19 +231,30 @@ impl<R: Real, const N: usize> Tuple<R, N> {
     #[inline(always)]
     #[must_use]
     pub fn select(m: Tuple<R::M, N>, a: Self, b: Self) -> Self {
-        Tuple::from_fn(|i| R::select(m.0[i], a.0[i], b.0[i]))
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| R::select(m.0[i], a.0[i], b.0[i]),
+        )
     }
     /// `m ? a : b` with one mask for every component.
     #[inline(always)]
     #[must_use]
     pub fn select_all(m: R::M, a: Self, b: Self) -> Self {
-        a.zip_map(b, |x, y| R::select(m, x, y))
+        a.zip_map(
+            b,
+            #[inline(always)]
+            |x, y| R::select(m, x, y),
+        )
     }
     /// Component-wise `mix(self, b, t)`.
     #[inline(always)]
     #[must_use]
     pub fn mix(self, b: Self, t: R) -> Self {
-        self.zip_map(b, |x, y| x.mix(y, t))
+        self.zip_map(
+            b,
+            #[inline(always)]
+            |x, y| x.mix(y, t),
+        )
     }
 }
 
@@ -245,7 +294,10 @@ macro_rules! elementwise {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: R) -> Self {
-                self.map(|x| R::$f(x, o))
+                self.map(
+                    #[inline(always)]
+                    |x| R::$f(x, o),
+                )
             }
         }
     };
@@ -266,7 +318,10 @@ impl<R: Real, const N: usize> Neg for Tuple<R, N> {
 impl<R: Real, B: Bundle<R> + Copy, const N: usize> Bundle<R> for Tuple<B, N> {
     #[inline(always)]
     fn zip(self, other: Self, z: &mut impl LeafZip<R>) -> Self {
-        Tuple(self.0.zip(other.0, z))
+        Tuple(array(
+            #[inline(always)]
+            |i| self.0[i].zip(other.0[i], z),
+        ))
     }
 }
 

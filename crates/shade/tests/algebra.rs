@@ -48,7 +48,10 @@ fn program(name: &str, recipe: &Recipe, outputs: &[&str]) -> Program {
     .expect("records")
 }
 
+/// Evaluates `p` on the CPU, after checking that its WGSL passes naga (every program these
+/// tests make, composed ones included).
 fn eval(p: &Program, cols: &[Column]) -> Vec<Vec<u32>> {
+    wgsl::validate(&wgsl::function(p)).unwrap_or_else(|e| panic!("{}: {e}", p.name()));
     Evaluator::new(p)
         .run(cols, &UniformValues::defaults(p))
         .expect("runs")

@@ -166,8 +166,9 @@ pub fn function(program: &Program) -> String {
 }
 
 /// Size in bytes of the fixed part of the compute shader's uniform block: `origin`,
-/// `step_x`, `step_y`, `step_z` (vec4<f32>) and `size` (vec4<u32>).
-const HEADER_BYTES: u32 = 80;
+/// `step_x`, `step_y`, `step_z` (vec4<f32>), `size` (the tile's size) and `base` (the tile's
+/// first grid index) (vec4<u32>).
+const HEADER_BYTES: u32 = 96;
 
 /// A compute shader made by [`compute`], with what a runtime needs to drive it.
 #[derive(Clone, Debug, PartialEq)]
@@ -185,15 +186,31 @@ pub struct ComputeShader {
 }
 
 impl ComputeShader {
-    /// The uniform buffer contents for `grid` and `uniforms` (booleans as `0`/`1`).
+    /// The uniform buffer contents for all of `grid` and `uniforms` (booleans as `0`/`1`).
     #[must_use]
     pub fn params_bytes(&self, grid: &Grid, uniforms: &UniformValues) -> Vec<u8> {
+        self.tile_params_bytes(grid, [0; 3], grid.size, uniforms)
+    }
+
+    /// The uniform buffer contents for the tile of `grid` of `size` points starting at grid
+    /// index `base`: point `(x, y, z)` of the tile is point `base + (x, y, z)` of the grid, so a
+    /// tiled render computes exactly the untiled one's positions.
+    #[must_use]
+    pub fn tile_params_bytes(
+        &self,
+        grid: &Grid,
+        base: [u32; 3],
+        size: [u32; 3],
+        uniforms: &UniformValues,
+    ) -> Vec<u8> {
         let mut words: Vec<u32> = Vec::with_capacity(self.params_size as usize / 4);
         words.extend(grid.origin.iter().map(|f| f.to_bits()));
         for s in &grid.step {
             words.extend(s.iter().map(|f| f.to_bits()));
         }
-        words.extend(grid.size);
+        words.extend(size);
+        words.push(0);
+        words.extend(base);
         words.push(0);
         words.extend(uniforms.words().iter().copied());
         words.resize(self.params_size as usize / 4, 0);
@@ -223,7 +240,7 @@ pub fn compute(program: &Program, position: &str, dims: u32) -> Result<ComputeSh
         _ => [4, 4, 4],
     };
     let mut src = function(program);
-    src.push_str("\nstruct Params {\n    origin: vec4<f32>,\n    step_x: vec4<f32>,\n    step_y: vec4<f32>,\n    step_z: vec4<f32>,\n    size: vec4<u32>,\n");
+    src.push_str("\nstruct Params {\n    origin: vec4<f32>,\n    step_x: vec4<f32>,\n    step_y: vec4<f32>,\n    step_z: vec4<f32>,\n    size: vec4<u32>,\n    base: vec4<u32>,\n");
     let mut uniform_words = 0;
     let mut uniform_args = Vec::new();
     for u in program.uniforms() {
@@ -254,7 +271,8 @@ pub fn compute(program: &Program, position: &str, dims: u32) -> Result<ComputeSh
         "@compute @workgroup_size({wx}, {wy}, {wz})\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {{"
     );
     src.push_str("    if (gid.x >= params.size.x || gid.y >= params.size.y || gid.z >= params.size.z) {\n        return;\n    }\n");
-    src.push_str("    let pos = params.origin + f32(gid.x) * params.step_x + f32(gid.y) * params.step_y + f32(gid.z) * params.step_z;\n");
+    src.push_str("    let g = gid + params.base.xyz;\n");
+    src.push_str("    let pos = params.origin + f32(g.x) * params.step_x + f32(g.y) * params.step_y + f32(g.z) * params.step_z;\n");
     let pos_arg = match port.len {
         1 => "pos.x",
         2 => "pos.xy",
@@ -266,7 +284,7 @@ pub fn compute(program: &Program, position: &str, dims: u32) -> Result<ComputeSh
     let words_per_sample: u32 = program.outputs().iter().map(|o| o.port.len).sum();
     let _ = writeln!(
         src,
-        "    let base = (gid.x + params.size.x * (gid.y + params.size.y * gid.z)) * {words_per_sample}u;"
+        "    let first = (gid.x + params.size.x * (gid.y + params.size.y * gid.z)) * {words_per_sample}u;"
     );
     let mut k = 0;
     for o in program.outputs() {
@@ -277,7 +295,7 @@ pub fn compute(program: &Program, position: &str, dims: u32) -> Result<ComputeSh
                 ScalarType::U32 => v,
                 ScalarType::Bool => format!("select(0u, 1u, {v})"),
             };
-            let _ = writeln!(src, "    out_data[base + {k}u] = {word};");
+            let _ = writeln!(src, "    out_data[first + {k}u] = {word};");
             k += 1;
         }
     }

@@ -351,6 +351,7 @@ struct Params {
     step_y: vec4<f32>,
     step_z: vec4<f32>,
     size: vec4<u32>,
+    base: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
@@ -361,7 +362,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     if (gid.x >= params.size.x || gid.y >= params.size.y || gid.z >= params.size.z) {
         return;
     }
-    let pos = params.origin + f32(gid.x) * params.step_x + f32(gid.y) * params.step_y + f32(gid.z) * params.step_z;
+    let g = gid + params.base.xyz;
+    let pos = params.origin + f32(g.x) * params.step_x + f32(g.y) * params.step_y + f32(g.z) * params.step_z;
     let r = transcendental(pos.xyz);
     let base = (gid.x + params.size.x * (gid.y + params.size.y * gid.z)) * 8u;
     out_data[base + 0u] = bitcast<u32>(r.o0);

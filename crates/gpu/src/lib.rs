@@ -1,0 +1,42 @@
+//! # worley-gpu: run recorded programs on the GPU
+//!
+//! [`Gpu`] finds an adapter headless (honouring `WGPU_BACKEND` and `WGPU_ADAPTER_NAME`) and
+//! holds the device; it is separate from any work, so the CLI, the viewer and the tests share
+//! one path. [`Gpu::kernel`] turns a [`Program`](worley_shade::Program) into a compute
+//! pipeline — compiled once per distinct shader and cached — and [`Kernel::render`] evaluates
+//! it over a [`Grid`](worley_shade::Grid) with the current uniform values (written to a buffer
+//! each call: changing a uniform never rebuilds a pipeline), tiling grids larger than the
+//! device's buffer limits, and reads the result back. Timings come from GPU timestamps where
+//! the adapter has them, from the wall clock otherwise.
+//!
+//! The output is the layout `worley_shade::Evaluator::run_grid` gives on the CPU: 32-bit words,
+//! all output components of a sample, sample after sample.
+//!
+//! ## Parity with the CPU
+//!
+//! The tests render the cellular case table (F1..F4 with deltas, gradients, cell coordinates,
+//! ids and cellnoise; 1D-4D; every metric; the 3^d and exact searches; periodic lattices) on the
+//! GPU and with `eval` on the CPU lanes. On lavapipe (Mesa 22.3.6, LLVM 15) every id and cell
+//! coordinate matched (588,226 integer words; samples within 1e-4 of a tie between two
+//! distances are left out, as either order is right), the largest distance difference was
+//! 2.4e-7 and the largest difference of any other float output 5.4e-7 (the tests allow 1e-5
+//! and 1e-3). `cargo test -p worley-gpu -- --nocapture` prints the figures.
+
+mod device;
+mod kernel;
+
+pub use device::{AdapterSummary, Gpu, GpuError, test_gpu};
+pub use kernel::{Kernel, Rendered};
+
+/// Waits for a wgpu future. On native backends every wgpu future is ready at once; the loop
+/// only yields in case one is not.
+pub(crate) fn block_on<F: std::future::Future>(fut: F) -> F::Output {
+    let mut fut = std::pin::pin!(fut);
+    let mut cx = std::task::Context::from_waker(std::task::Waker::noop());
+    loop {
+        if let std::task::Poll::Ready(v) = fut.as_mut().poll(&mut cx) {
+            return v;
+        }
+        std::thread::yield_now();
+    }
+}

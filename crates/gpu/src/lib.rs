@@ -21,6 +21,22 @@
 //! distances are left out, as either order is right), the largest distance difference was
 //! 2.4e-7 and the largest difference of any other float output 5.4e-7 (the tests allow 1e-5
 //! and 1e-3). `cargo test -p worley-gpu -- --nocapture` prints the figures.
+//!
+//! ## Speed
+//!
+//! `cargo run --release -p worley-gpu --example bench` prints samples per second of every
+//! backend for 2D F1 and F1..F4 (exact search, jitter 1). On the 2-core development machine,
+//! whose "GPU" is lavapipe (Mesa's Vulkan on the CPU), timed by GPU timestamps:
+//!
+//! | case | size | CPU scalar, 1 thread | CPU lanes, 2 threads | `eval`, 2 threads | GPU (lavapipe) |
+//! |---|---|---|---|---|---|
+//! | 2D F1 | 512^2 | 3.3 M/s | 107.8 M/s | 22.8 M/s | 56.6 M/s |
+//! | 2D F1 | 2048^2 | 2.6 M/s | 123.8 M/s | 28.4 M/s | 56.8 M/s |
+//! | 2D F1..F4 | 512^2 | 1.7 M/s | 43.9 M/s | 10.4 M/s | 35.7 M/s |
+//! | 2D F1..F4 | 2048^2 | 1.5 M/s | 40.3 M/s | 8.4 M/s | 34.9 M/s |
+//!
+//! `scripts/gpu-bench.sh` runs the same binary on a machine with a real GPU; no such machine
+//! has run it yet, so there are no real-GPU figures here.
 
 mod device;
 mod kernel;

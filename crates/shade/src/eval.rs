@@ -15,7 +15,7 @@
 use rayon::prelude::*;
 
 use crate::error::ShadeError;
-use crate::ir::{NodeKind, Op, Program, ScalarType, Stmt, Value, run_lanes};
+use crate::ir::{NodeKind, Op, Program, ScalarType, Splat, Stmt, Value, run_lanes};
 use crate::lanes::{LaneKernel, dispatch};
 use crate::values::{Column, Grid, UniformValues};
 
@@ -32,6 +32,14 @@ enum Instr {
         op: Op,
         dst: Slot,
         args: [Slot; 3],
+    },
+    /// An op whose second argument is the constant `k` (read as an immediate, not a slot).
+    OpK {
+        op: Op,
+        dst: Slot,
+        a: Slot,
+        k: u32,
+        c: Slot,
     },
     Load {
         dst: Slot,
@@ -64,6 +72,25 @@ pub struct Evaluator {
     /// Type of each input column (input components in port order).
     input_types: Vec<ScalarType>,
     output_types: Vec<ScalarType>,
+}
+
+/// For an op with a constant operand that can be the second: the op's other arguments (first
+/// and third) and the constant's word. Commutative ops put a constant first argument second.
+fn immediate(p: &Program, v: Value) -> Option<(Value, u32, Value)> {
+    let node = p.nodes()[v];
+    let NodeKind::Op { op, args } = node.kind else { return None };
+    if op.arity() < 2 {
+        return None;
+    }
+    let word = |x: Value| match p.nodes()[x].kind {
+        NodeKind::Const(w) => Some(w),
+        _ => None,
+    };
+    let c = if op.arity() == 3 { args[2] } else { args[0] };
+    if let Some(k) = word(args[1]) {
+        return Some((args[0], k, c));
+    }
+    if op.commutes() { word(args[0]).map(|k| (args[1], k, args[1])) } else { None }
 }
 
 /// Linear-scan slot assignment over the flattened statement list.
@@ -115,11 +142,17 @@ impl Evaluator {
             for s in stmts {
                 *pos += 1;
                 match *s {
-                    Stmt::Node(v) => {
-                        for a in p.nodes()[v].args() {
+                    Stmt::Node(v) => match immediate(p, v) {
+                        Some((a, _, c)) => {
                             last[a.index()] = *pos;
+                            last[c.index()] = *pos;
                         }
-                    }
+                        None => {
+                            for a in p.nodes()[v].args() {
+                                last[a.index()] = *pos;
+                            }
+                        }
+                    },
                     Stmt::Lazy(l) => {
                         let lazy = &p.lazies()[l];
                         last[lazy.mask.index()] = *pos;
@@ -216,8 +249,16 @@ impl Evaluator {
                             self.instrs.push(Instr::Load { dst, column });
                         }
                         NodeKind::Op { op, args } => {
-                            let a = args.map(|a| alloc.get(a));
-                            self.instrs.push(Instr::Op { op, dst, args: a });
+                            match immediate(p, v) {
+                                Some((a, k, c)) => {
+                                    let (a, c) = (alloc.get(a), alloc.get(c));
+                                    self.instrs.push(Instr::OpK { op, dst, a, k, c });
+                                }
+                                None => {
+                                    let a = args.map(|a| alloc.get(a));
+                                    self.instrs.push(Instr::Op { op, dst, args: a });
+                                }
+                            }
                             alloc.release(node.args(), *pos);
                         }
                         NodeKind::Phi { .. } => unreachable!("phis are defined by their region"),
@@ -415,6 +456,16 @@ fn run_batch(ev: &Evaluator, regs: &mut [[u32; BATCH]], inputs: &[&[u32]], start
                     let c = &*base.add(args[2] as usize);
                     let d = &mut *base.add(*dst as usize);
                     run_lanes(*op, d, a, b, c);
+                }
+            }
+            Instr::OpK { op, dst, a, k, c } => {
+                debug_assert!(a != dst && c != dst);
+                // SAFETY: as for `Instr::Op`.
+                unsafe {
+                    let av = &*base.add(*a as usize);
+                    let cv = &*base.add(*c as usize);
+                    let d = &mut *base.add(*dst as usize);
+                    run_lanes(*op, d, av, &Splat(*k), cv);
                 }
             }
             Instr::Load { dst, column } => {

@@ -55,12 +55,13 @@
 //!
 //! `cargo bench -p worley-shade --bench eval` runs [`Evaluator`] and the native lanes on one
 //! recorded program of 251 ops (a PCG hash of 3x3 cells and a minimum search) over 512x512
-//! points. Measured on the 2-core AVX-512 development machine (a noisy VM: runs vary by 20% or
-//! more): native lanes, one thread, 1.04 ms (4.0 ns per sample); `eval`, one thread, 5.7 ms;
-//! `eval` on both cores, 2.8 ms. The interpreter is 5.4x the native code on one thread (an
-//! earlier run on 256x256 points gave 3.2x); the goal is 3x, and the next steps are
-//! instructions with immediate constant operands, and superinstructions
-//! for the hash's `mul`/`add`/`xor`/`shr` chains.
+//! points. Measured on the 2-core AVX-512 development machine (a noisy VM: runs vary by 20%):
+//! native lanes, one thread, 1.03 ms (3.9 ns per sample); `eval`, one thread, 2.65 ms: the
+//! interpreter takes **2.6x** the native code's time (the goal was 3x). What got it there:
+//! batches of 256 lanes, slots reused as soon as a value is dead, and constants read as
+//! immediates instead of from slots (which had pushed the working set out of L1: 5.4x before).
+//! On both cores `eval` took 2.37 ms, a poor 1.1x over one core on this benchmark (a 2,160-op
+//! program over 2^20 points scales 2.2x); why is not yet understood.
 
 pub mod algebra;
 mod error;

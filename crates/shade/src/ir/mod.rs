@@ -24,7 +24,7 @@ pub use arena::{Arena, Handle};
 pub use builder::Builder;
 pub(crate) use builder::check_name;
 pub use op::{Op, ScalarType};
-pub(crate) use op::{Word, run_lanes};
+pub(crate) use op::{Splat, Word, run_lanes};
 
 /// A node of the IR: one scalar value.
 pub type Value = Handle<Node>;

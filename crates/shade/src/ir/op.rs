@@ -68,6 +68,17 @@ impl Word for bool {
     }
 }
 
+/// One word standing for every lane: an immediate operand of the `eval` interpreter.
+pub(crate) struct Splat(pub u32);
+
+impl std::ops::Index<usize> for Splat {
+    type Output = u32;
+    #[inline(always)]
+    fn index(&self, _: usize) -> &u32 {
+        &self.0
+    }
+}
+
 macro_rules! lane_ty {
     (F) => {
         f32
@@ -138,11 +149,12 @@ macro_rules! op_table {
             }
         }
 
-        /// Runs `op` over `B` lanes of words: `dst[i] = op(a[i], b[i], c[i])`.
+        /// Runs `op` over `B` lanes of words: `dst[i] = op(a[i], b[i], c[i])`; `b` is a lane
+        /// array or a [`Splat`] constant.
         #[inline(always)]
         #[allow(unused_variables)]
-        pub(crate) fn run_lanes<const B: usize>(
-            op: Op, dst: &mut [u32; B], $pa: &[u32; B], $pb: &[u32; B], $pc: &[u32; B],
+        pub(crate) fn run_lanes<const B: usize, S: std::ops::Index<usize, Output = u32>>(
+            op: Op, dst: &mut [u32; B], $pa: &[u32; B], $pb: &S, $pc: &[u32; B],
         ) {
             match op {
                 $( Op::$name => {

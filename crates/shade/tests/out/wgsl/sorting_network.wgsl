@@ -84,13 +84,13 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let g = gid + params.base.xyz;
     let pos = params.origin + f32(g.x) * params.step_x + f32(g.y) * params.step_y + f32(g.z) * params.step_z;
     let r = sorting_network(pos.xyz);
-    let base = (gid.x + params.size.x * (gid.y + params.size.y * gid.z)) * 8u;
-    out_data[base + 0u] = bitcast<u32>(r.o0);
-    out_data[base + 1u] = bitcast<u32>(r.o1);
-    out_data[base + 2u] = bitcast<u32>(r.o2);
-    out_data[base + 3u] = bitcast<u32>(r.o3);
-    out_data[base + 4u] = bitcast<u32>(r.o4);
-    out_data[base + 5u] = bitcast<u32>(r.o5);
-    out_data[base + 6u] = bitcast<u32>(r.o6);
-    out_data[base + 7u] = bitcast<u32>(r.o7);
+    let first = (gid.x + params.size.x * (gid.y + params.size.y * gid.z)) * 8u;
+    out_data[first + 0u] = bitcast<u32>(r.o0);
+    out_data[first + 1u] = bitcast<u32>(r.o1);
+    out_data[first + 2u] = bitcast<u32>(r.o2);
+    out_data[first + 3u] = bitcast<u32>(r.o3);
+    out_data[first + 4u] = bitcast<u32>(r.o4);
+    out_data[first + 5u] = bitcast<u32>(r.o5);
+    out_data[first + 6u] = bitcast<u32>(r.o6);
+    out_data[first + 7u] = bitcast<u32>(r.o7);
 }

@@ -9,7 +9,8 @@ use worley_shade::{Tuple, W32};
 
 use crate::basis::{Lattice, feature_at};
 use crate::exact::{Plan, Search};
-use crate::noise::Noise;
+use crate::metric::Metric;
+use crate::noise::{Cellular, Noise};
 
 /// A small deterministic generator (xorshift) for sample positions.
 #[derive(Clone, Debug)]
@@ -80,4 +81,27 @@ pub fn mismatches<const D: usize>(noise: &Noise, n: usize, seed: u64) -> Vec<usi
         }
     }
     wrong
+}
+
+/// The case table every executor is held to: 1D-4D; F1..F4 under each metric (exact search,
+/// but the paper's in 4D, where exact programs are very large); F1, F2 with the paper's search;
+/// F1..F3 on a periodic lattice.
+#[must_use]
+pub fn case_table() -> Vec<Cellular> {
+    let mut t = Vec::new();
+    for dims in 1..=4 {
+        let search = if dims == 4 { Search::Paper } else { Search::Exact };
+        for metric in [
+            Metric::Euclidean,
+            Metric::SquaredEuclidean,
+            Metric::Manhattan,
+            Metric::Chebyshev,
+            Metric::Minkowski(2.5),
+        ] {
+            t.push(Cellular::default().dims(dims).k(4).metric(metric).jitter(0.9).seed(3).search(search));
+        }
+        t.push(Cellular::default().dims(dims).k(2).search(Search::Paper));
+        t.push(Cellular::default().dims(dims).k(3).period(&[3, 4, 5, 6][..dims]).search(search));
+    }
+    t
 }

@@ -1,35 +1,14 @@
 //! One case table through the recorded program: `eval` gives the scalar path's bits, and the
 //! WGSL validates. (The SIMD lanes are held to the scalar path by the render tests.)
 
-use worley_cellular::{Cellular, Input, Metric, Search};
+use worley_cellular::Input;
 use worley_shade::{Column, Evaluator, UniformValues, wgsl};
 
-use worley_cellular::oracle::Rng;
-
-fn table() -> Vec<Cellular> {
-    let mut t = Vec::new();
-    for dims in 1..=4 {
-        for metric in [
-            Metric::Euclidean,
-            Metric::SquaredEuclidean,
-            Metric::Manhattan,
-            Metric::Chebyshev,
-            Metric::Minkowski(2.5),
-        ] {
-            t.push(Cellular::default().dims(dims).k(4).metric(metric).jitter(0.9).seed(3));
-        }
-        t.push(Cellular::default().dims(dims).k(2).search(Search::Paper));
-        t.push(Cellular::default().dims(dims).k(3).period(&[3, 4, 5, 6][..dims]));
-    }
-    t
-}
+use worley_cellular::oracle::{Rng, case_table};
 
 #[test]
 fn scalar_and_eval_agree_bit_for_bit_and_the_wgsl_validates() {
-    for cfg in table() {
-        if cfg.dims == 4 && cfg.search == Search::Exact {
-            continue; // 4D exact programs are large (see the crate docs); the lanes test them
-        }
+    for cfg in case_table() {
         let noise = cfg.build().unwrap();
         let dims = cfg.dims;
         let program = noise.program("cellular", Input::Split).unwrap();

@@ -17,9 +17,9 @@
 //! The tests render the cellular case table (F1..F4 with deltas, gradients, cell coordinates,
 //! ids and cellnoise; 1D-4D; every metric; the 3^d and exact searches; periodic lattices) on the
 //! GPU and with `eval` on the CPU lanes. On lavapipe (Mesa 22.3.6, LLVM 15) every id and cell
-//! coordinate matched (588,226 integer words; samples within 1e-4 of a tie between two
+//! coordinate matched (587,998 integer words; samples within 1e-4 of a tie between two
 //! distances are left out, as either order is right), the largest distance difference was
-//! 2.4e-7 and the largest difference of any other float output 5.4e-7 (the tests allow 1e-5
+//! 2.4e-7 and the largest difference of any other float output 6.0e-7 (the tests allow 1e-5
 //! and 1e-3). `cargo test -p worley-gpu -- --nocapture` prints the figures.
 //!
 //! ## Speed

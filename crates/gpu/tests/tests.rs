@@ -1,7 +1,8 @@
 //! GPU tests, on whatever adapter wgpu finds (lavapipe in CI). Without an adapter they say so
 //! and pass, unless `WORLEY_REQUIRE_GPU=1`, where they fail.
 
-use worley_cellular::{Cellular, Input, Metric, Search};
+use worley_cellular::oracle::case_table;
+use worley_cellular::{Cellular, Input};
 use worley_gpu::{Gpu, test_gpu};
 use worley_shade::{Evaluator, Grid, ScalarType, UniformValues};
 
@@ -84,27 +85,8 @@ fn compare(cfg: &Cellular, diff: &mut Diff, gpu: &Gpu) {
 fn cellular_case_table_matches_the_cpu() {
     let Some(gpu) = gpu() else { return };
     let mut diff = Diff::default();
-    for dims in 1..=4 {
-        for metric in [
-            Metric::Euclidean,
-            Metric::SquaredEuclidean,
-            Metric::Manhattan,
-            Metric::Chebyshev,
-            Metric::Minkowski(2.5),
-        ] {
-            let search = if dims == 4 { Search::Paper } else { Search::Exact };
-            compare(
-                &Cellular::default().dims(dims).k(4).metric(metric).jitter(0.9).seed(5).search(search),
-                &mut diff,
-                &gpu,
-            );
-        }
-        compare(&Cellular::default().dims(dims).k(2).search(Search::Paper), &mut diff, &gpu);
-        compare(
-            &Cellular::default().dims(dims).k(3).period(&[3, 4, 5, 6][..dims]).search(Search::Paper),
-            &mut diff,
-            &gpu,
-        );
+    for cfg in case_table() {
+        compare(&cfg, &mut diff, &gpu);
     }
     eprintln!("largest GPU-CPU differences: {diff:?}");
     assert!(diff.distance <= 1e-5, "{diff:?}");

@@ -311,6 +311,52 @@ mod tests {
         assert_eq!(Network::selection(9, 1).comparators(), 8, "a minimum over 9 needs 8");
     }
 
+    /// A key with a payload: the payload must travel with its key.
+    #[derive(Clone, Copy, Debug)]
+    struct Tagged {
+        key: f32,
+        tag: u32,
+    }
+    impl Keyed<f32> for Tagged {
+        fn key(&self) -> f32 {
+            self.key
+        }
+        fn select(m: bool, a: Self, b: Self) -> Self {
+            if m { a } else { b }
+        }
+    }
+
+    fn check_random<const N: usize>(k: usize, seed: u32) {
+        let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
+        let net = Network::selection(N, k);
+        for _ in 0..200 {
+            let t: Tuple<Tagged, N> = Tuple::from_fn(|i| {
+                state ^= state << 13;
+                state ^= state >> 17;
+                state ^= state << 5;
+                // Distinct keys, so the order (and so each payload's place) is unique.
+                Tagged { key: (state >> 8) as f32 + i as f32 / N as f32, tag: i as u32 }
+            });
+            let out = net.apply::<f32, Tagged, N>(t);
+            let mut want = t.0.to_vec();
+            want.sort_by(|a, b| a.key.total_cmp(&b.key));
+            for i in 0..k {
+                assert_eq!((out.0[i].key, out.0[i].tag), (want[i].key, want[i].tag), "n = {N}, k = {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn networks_agree_with_slice_sort_on_random_keys_with_payloads() {
+        for k in 1..=4 {
+            check_random::<5>(k, 1);
+            check_random::<9>(k, 2);
+            check_random::<27>(k, 3);
+            check_random::<81>(k, 4);
+        }
+        check_random::<16>(16, 5);
+    }
+
     #[test]
     fn the_search_networks_fit() {
         // The shapes the basis functions use: n = 3, 5, 9, 27, 81; k up to 4.

@@ -340,8 +340,8 @@ mod tests {
             let out = net.apply::<f32, Tagged, N>(t);
             let mut want = t.0.to_vec();
             want.sort_by(|a, b| a.key.total_cmp(&b.key));
-            for i in 0..k {
-                assert_eq!((out.0[i].key, out.0[i].tag), (want[i].key, want[i].tag), "n = {N}, k = {k}");
+            for (got, w) in out.0.iter().zip(&want).take(k) {
+                assert_eq!((got.key, got.tag), (w.key, w.tag), "n = {N}, k = {k}");
             }
         }
     }

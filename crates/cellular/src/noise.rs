@@ -359,12 +359,9 @@ impl Noise {
         let mut cell = Vec::with_capacity(p.len());
         let mut local = Vec::with_capacity(p.len());
         for &x in p {
-            let f = x.floor();
-            if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
-                return Err(CellularError::Coordinate(x));
-            }
-            cell.push(f as i32);
-            local.push(((x - f) as f32).min(1.0 - f32::EPSILON / 2.0));
+            let (c, l) = split_coordinate(x)?;
+            cell.push(c);
+            local.push(l.min(1.0 - f32::EPSILON / 2.0));
         }
         Ok(self.sample_split(&cell, &local))
     }
@@ -407,20 +404,7 @@ impl Noise {
         if count == 0 || count > 1 << 31 {
             return Err(CellularError::Size { size: region.size.clone(), count });
         }
-        region
-            .origin
-            .iter()
-            .map(
-                #[inline(always)]
-                |&x| {
-                    let f = x.floor();
-                    if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
-                        return Err(CellularError::Coordinate(x));
-                    }
-                    Ok((f as i32, (x - f) as f32))
-                },
-            )
-            .collect()
+        region.origin.iter().map(|&x| split_coordinate(x)).collect()
     }
 
     /// The cell and local offset of region sample `index` (see [`Noise::render`]).
@@ -431,18 +415,7 @@ impl Noise {
     ) -> Result<(Vec<i32>, Vec<f32>), CellularError> {
         let axes = self.region_axes(region)?;
         let sp = region.spacing as f32;
-        Ok(axes
-            .iter()
-            .zip(index)
-            .map(
-                #[inline(always)]
-                |(&(c0, f0), &i)| {
-                    let q = f0 + i as f32 * sp;
-                    let fl = q.floor();
-                    ((c0 as u32).wrapping_add(sem_i32(fl)) as i32, q - fl)
-                },
-            )
-            .unzip())
+        Ok(axes.iter().zip(index).map(|(&axis, &i)| axis_point(axis, i, sp)).unzip())
     }
 
     /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes. Sample
@@ -452,13 +425,7 @@ impl Noise {
         let axes = self.region_axes(region)?;
         let k = self.config.k;
         let row = region.size[0] as usize;
-        let rows = region.size[1..]
-            .iter()
-            .map(
-                #[inline(always)]
-                |&s| s as usize,
-            )
-            .product::<usize>();
+        let rows = region.size[1..].iter().map(|&s| s as usize).product::<usize>();
         let mut distances = vec![0.0f32; row * rows * k];
         let mut ids = vec![0u32; row * rows * k];
         let sp = region.spacing as f32;
@@ -471,10 +438,7 @@ impl Noise {
                     let n = region.size[a] as usize;
                     let i = (rest % n) as u32;
                     rest /= n;
-                    let q = axes[a].1 + i as f32 * sp;
-                    let fl = q.floor();
-                    cell[a] = (axes[a].0 as u32).wrapping_add(sem_i32(fl)) as i32;
-                    local[a] = q - fl;
+                    (cell[a], local[a]) = axis_point(axes[a], i, sp);
                 }
                 let job = Row { noise: self, x0: axes[0], sp, cell, local, d, id };
                 by_shape!(self.config.dims, k, run_row(job))
@@ -484,9 +448,22 @@ impl Noise {
     }
 }
 
-/// `floor(q) as i32` as the lanes compute it.
-fn sem_i32(fl: f32) -> u32 {
-    <f32 as Real>::to_i32(fl).0
+/// Splits a coordinate into its cell and the local offset in it, checking it is finite and
+/// within the lattice.
+fn split_coordinate(x: f64) -> Result<(i32, f32), CellularError> {
+    let f = x.floor();
+    if !f.is_finite() || f.abs() >= 2_147_483_648.0 {
+        return Err(CellularError::Coordinate(x));
+    }
+    Ok((f as i32, (x - f) as f32))
+}
+
+/// Sample `i` along an axis whose origin is `(cell, local)`: `q = local + i * spacing` in f32,
+/// then split by floor, exactly as the lanes of [`Noise::render`] compute it.
+fn axis_point((c0, f0): (i32, f32), i: u32, spacing: f32) -> (i32, f32) {
+    let q = f0 + i as f32 * spacing;
+    let fl = q.floor();
+    ((c0 as u32).wrapping_add(<f32 as Real>::to_i32(fl).0) as i32, q - fl)
 }
 
 /// One row of a region: axis 0 varies, the other axes are fixed.

@@ -344,18 +344,7 @@ impl Evaluator {
         grid: &Grid,
         uniforms: &UniformValues,
     ) -> Result<Vec<u32>, ShadeError> {
-        let p = &self.program;
-        let port = &p.inputs()[p.input_index(position)?];
-        if port.ty != ScalarType::F32 || !(1..=4).contains(&port.len) {
-            return Err(ShadeError::BadPosition {
-                program: p.name().into(),
-                name: port.name.clone(),
-                ty: crate::ir::type_name(port.ty, port.len),
-            });
-        }
-        if let Some(other) = p.inputs().iter().find(|q| q.name != position) {
-            return Err(ShadeError::UnboundInput { program: p.name().into(), name: other.name.clone() });
-        }
+        let port = self.program.position_port(position)?;
         let mut cols = vec![Vec::with_capacity(grid.len()); port.len as usize];
         for z in 0..grid.size[2] {
             for y in 0..grid.size[1] {

@@ -221,18 +221,7 @@ impl ComputeShader {
 /// The program as a compute shader over a grid of `dims` (1 to 3) dimensions, the input
 /// `position` taking the grid point. Every other input must have been bound first.
 pub fn compute(program: &Program, position: &str, dims: u32) -> Result<ComputeShader, ShadeError> {
-    let pos = program.input_index(position)?;
-    let port = &program.inputs()[pos];
-    if port.ty != ScalarType::F32 || !(1..=4).contains(&port.len) {
-        return Err(ShadeError::BadPosition {
-            program: program.name().into(),
-            name: port.name.clone(),
-            ty: type_name(port.ty, port.len),
-        });
-    }
-    if let Some(other) = program.inputs().iter().find(|p| p.name != position) {
-        return Err(ShadeError::UnboundInput { program: program.name().into(), name: other.name.clone() });
-    }
+    let port = program.position_port(position)?;
     let dims = dims.clamp(1, 3);
     let workgroup_size = match dims {
         1 => [64, 1, 1],

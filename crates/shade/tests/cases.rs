@@ -235,7 +235,8 @@ impl<C: Case> LaneKernel for Lanes<'_, C> {
     }
 }
 
-fn record<C: Case>() -> Program {
+/// The case recorded as a program: input `p: vec3<f32>`, outputs `o0`, `o1`, ...
+pub fn record<C: Case>() -> Program {
     Program::record(C::NAME, |r| {
         let p: Vec3<RecF32> = r.input("p");
         for (k, v) in C::run(p.x(), p.y(), p.z()).into_iter().enumerate() {

@@ -4,7 +4,7 @@
 
 use std::process::Command;
 
-use worley_shade::{Lang, Program, RecF32, ShaderCode, Vec3, export, wgsl};
+use worley_shade::{Lang, ShaderCode, export, wgsl};
 
 use crate::cases::{self, Case};
 
@@ -20,13 +20,7 @@ fn tool(name: &str) -> Option<&str> {
 }
 
 fn check<C: Case>(dir: &std::path::Path) {
-    let p = Program::record(C::NAME, |r| {
-        let p: Vec3<RecF32> = r.input("p");
-        for (k, v) in C::run(p.x(), p.y(), p.z()).into_iter().enumerate() {
-            r.output(&format!("o{k}"), v);
-        }
-    })
-    .expect("records");
+    let p = cases::record::<C>();
     let shader = wgsl::compute(&p, "p", 3).expect("compute");
     if let Some(glslang) = tool("glslangValidator") {
         let ShaderCode::Text(glsl) = export::export(&shader, Lang::Glsl).expect("glsl") else {

@@ -29,18 +29,8 @@ fn check(path: &str, text: &str) {
     }
 }
 
-fn record<C: Case>() -> Program {
-    Program::record(C::NAME, |r| {
-        let p: Vec3<RecF32> = r.input("p");
-        for (k, v) in C::run(p.x(), p.y(), p.z()).into_iter().enumerate() {
-            r.output(&format!("o{k}"), v);
-        }
-    })
-    .expect("records")
-}
-
 fn snapshot<C: Case>() {
-    let p = record::<C>();
+    let p = cases::record::<C>();
     check(&format!("ir/{}.txt", C::NAME), &p.to_string());
     check(&format!("wgsl/{}.wgsl", C::NAME), &wgsl::compute(&p, "p", 1).expect("compute").source);
 }

@@ -479,23 +479,17 @@ impl Program {
     /// Rebuilds the program with only what its outputs need, renumbered in evaluation order.
     pub(crate) fn compacted(&self) -> Program {
         let live = self.liveness();
-        self.rebuilt(&live, |b, p| {
-            let inputs =
-                p.inputs.iter().map(|i| b.input(&i.name, i.ty, i.len).expect("valid port")).collect();
-            let uniforms = p.uniforms.iter().map(|u| b.uniform(u.clone()).expect("valid uniform")).collect();
-            (inputs, uniforms)
-        })
+        self.rebuilt(&live)
     }
 
-    /// Copies the live part of `self` into a fresh builder whose inputs and uniforms `declare`
-    /// sets up, then carries the outputs over.
-    pub(crate) fn rebuilt(
-        &self,
-        live: &[bool],
-        declare: impl FnOnce(&mut Builder, &Program) -> (Vec<Vec<Value>>, Vec<Vec<Value>>),
-    ) -> Program {
+    /// Copies the live part of `self` into a fresh builder with the same inputs and uniforms,
+    /// then carries the outputs over.
+    fn rebuilt(&self, live: &[bool]) -> Program {
         let mut b = Builder::new(&self.name).expect("valid name");
-        let (inputs, uniforms) = declare(&mut b, self);
+        let inputs: Vec<Vec<Value>> =
+            self.inputs.iter().map(|i| b.input(&i.name, i.ty, i.len).expect("valid port")).collect();
+        let uniforms: Vec<Vec<Value>> =
+            self.uniforms.iter().map(|u| b.uniform(u.clone()).expect("valid uniform")).collect();
         let map = b.import(self, &inputs, &uniforms, live);
         for o in &self.outputs {
             let values: Vec<Value> = o.values.iter().map(|v| map[v.index()].expect("live")).collect();
@@ -510,12 +504,7 @@ impl Program {
         if live.iter().all(|&l| l) || !self.has_dead_ops(&live) {
             return self;
         }
-        self.rebuilt(&live, |b, p| {
-            let inputs =
-                p.inputs.iter().map(|i| b.input(&i.name, i.ty, i.len).expect("valid port")).collect();
-            let uniforms = p.uniforms.iter().map(|u| b.uniform(u.clone()).expect("valid uniform")).collect();
-            (inputs, uniforms)
-        })
+        self.rebuilt(&live)
     }
 
     fn has_dead_ops(&self, live: &[bool]) -> bool {

@@ -294,6 +294,26 @@ impl Program {
             available: self.outputs.iter().map(|o| o.port.name.clone()).collect(),
         })
     }
+    /// The input `position` that takes a grid's points, checked: f32 with 1 to 4 components,
+    /// and the only input (every other one must have been bound).
+    pub(crate) fn position_port(&self, position: &str) -> Result<&Port, crate::ShadeError> {
+        let port = &self.inputs[self.input_index(position)?];
+        if port.ty != ScalarType::F32 || !(1..=4).contains(&port.len) {
+            return Err(crate::ShadeError::BadPosition {
+                program: self.name.clone(),
+                name: port.name.clone(),
+                ty: type_name(port.ty, port.len),
+            });
+        }
+        if let Some(other) = self.inputs.iter().find(|q| q.name != position) {
+            return Err(crate::ShadeError::UnboundInput {
+                program: self.name.clone(),
+                name: other.name.clone(),
+            });
+        }
+        Ok(port)
+    }
+
     pub(crate) fn port_desc(&self, p: &Port) -> crate::PortDesc {
         crate::PortDesc { program: self.name.clone(), name: p.name.clone(), ty: p.ty, len: p.len }
     }

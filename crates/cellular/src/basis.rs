@@ -8,7 +8,7 @@
 use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array};
 
 use crate::exact::Plan;
-use crate::hash::cell_hash;
+use crate::hash::{cell_hash, pcg3d, unit};
 use crate::metric::Metric;
 use crate::network::{Keyed, Selection};
 
@@ -21,6 +21,56 @@ pub struct Lattice<R: Real, const D: usize> {
     pub seed: Tuple<R::U, D>,
     /// Period per axis in cells, for tileable output (used when the plan is periodic).
     pub period: Tuple<R, D>,
+    /// Feature points moving on orbits (a dynamic texture), or still points.
+    pub motion: Option<Motion<R>>,
+}
+
+/// Feature points on the move: each circles its jittered place, from its own starting angle
+/// and in its own direction, once per unit of time, so an animation over one unit loops
+/// seamlessly.
+///
+/// A point strays at most `jitter / 2` from its cell centre along each axis whatever the
+/// `amount` (the orbit takes its room from the jitter), so the exact search's proof holds.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion<R: Real> {
+    /// Cosine of the angle turned so far (`2 pi time`).
+    pub cos: R,
+    /// Sine of the angle turned so far.
+    pub sin: R,
+    /// Share of the jitter spent on the orbit, 0 (still) to 1 (the points only circle).
+    pub amount: R,
+}
+
+impl<R: Real> Motion<R> {
+    /// The motion at `time` (in loops) with orbits taking `amount` of the jitter. The angle is
+    /// computed once here, not per feature point.
+    #[inline(always)]
+    #[must_use]
+    pub fn at(time: R, amount: R) -> Self {
+        let turn = time.fract() * std::f32::consts::TAU;
+        Motion { cos: turn.cos(), sin: turn.sin(), amount }
+    }
+
+    /// The offset of the point of cell `id`, whose still offset is `still` (each in
+    /// `[-1/2, 1/2]`), at this time: the still offset and the orbit, mixed by `amount`.
+    #[inline(always)]
+    fn offset<const D: usize>(&self, id: R::U, still: Tuple<R, D>) -> Tuple<R, D> {
+        let h = pcg3d([id, R::U::splat(0x2c1b_3c6d), R::U::splat(0x297a_2d39)]);
+        // A starting direction (normalised from a random point of the square: no trig per
+        // point), turned by the motion's angle one way or the other.
+        let (a, b) = (unit::<R>(h[0]) * 2.0 - 1.0, unit::<R>(h[2]) * 2.0 - 1.0);
+        let norm = (a * a + b * b).max(R::splat(1e-12)).inverse_sqrt();
+        let (a, b) = (a * norm, b * norm);
+        let spin = (R::from_i32(h[1].shr(31)) * 2.0 - 1.0) * self.sin;
+        let (x, y) = (a * self.cos - b * spin, b * self.cos + a * spin);
+        let circle = [x, y, -x, -y];
+        let keep = R::one() - self.amount;
+        let half = self.amount * 0.5;
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| still.0[i] * keep + half * circle[i],
+        )
+    }
 }
 
 /// One of the nearest feature points to a sample.
@@ -120,9 +170,16 @@ fn feature<R: Real, const D: usize>(
         #[inline(always)]
         |i| c.0[i] + lat.seed.0[i],
     ));
+    let mut still: Tuple<R, D> = u.map(
+        #[inline(always)]
+        |x| x - 0.5,
+    );
+    if let Some(m) = lat.motion {
+        still = m.offset(id, still);
+    }
     let delta: Tuple<R, D> = Tuple::from_fn(
         #[inline(always)]
-        |i| (lat.jitter * (u.0[i] - 0.5) + (of.0[i] + 0.5)) - local.0[i],
+        |i| (lat.jitter * still.0[i] + (of.0[i] + 0.5)) - local.0[i],
     );
     let key = plan.metric.key(delta);
     (key, Feature { distance: plan.metric.distance(key), delta, cell: c, id })

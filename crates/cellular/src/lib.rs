@@ -76,7 +76,7 @@ mod noise;
 pub mod oracle;
 mod program;
 
-pub use basis::{Feature, Lattice, feature_at, nearest, split};
+pub use basis::{Feature, Lattice, Motion, feature_at, nearest, split};
 pub use exact::{Plan, Search};
 pub use metric::Metric;
 pub use noise::{Cellular, CellularError, Field, Noise, Region, Sample};

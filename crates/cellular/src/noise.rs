@@ -344,6 +344,7 @@ impl Noise {
                 #[inline(always)]
                 |i| R::splat(period[i] as f32),
             ),
+            motion: None,
         }
     }
 

@@ -7,7 +7,7 @@ use std::num::Wrapping;
 
 use worley_shade::{Tuple, W32};
 
-use crate::basis::{Lattice, feature_at};
+use crate::basis::{Lattice, Motion, feature_at};
 use crate::exact::{Plan, Search};
 use crate::metric::Metric;
 use crate::noise::{Cellular, Noise};
@@ -36,15 +36,33 @@ impl Rng {
 /// The `k` nearest distances and ids by brute force over the radius-3 block.
 #[must_use]
 pub fn brute<const D: usize>(noise: &Noise, cell: [i32; D], local: [f32; D]) -> Vec<(f32, u32)> {
+    brute_in(noise, &lattice(noise, None), cell, local)
+}
+
+/// The still (or, with `motion`, moving) lattice of `noise`, for scalar code.
+#[must_use]
+pub fn lattice<const D: usize>(noise: &Noise, motion: Option<Motion<f32>>) -> Lattice<f32, D> {
     let c = noise.config();
-    let plan = Plan::new(D, 1, c.metric, Search::Paper, c.period.is_some(), c.jitter);
     let seed = noise.seed_offsets();
     let period = c.period.clone().unwrap_or_else(|| vec![1; D]);
-    let lat = Lattice::<f32, D> {
+    Lattice::<f32, D> {
         jitter: c.jitter,
         seed: Tuple::from_fn(|i| Wrapping(seed[i])),
         period: Tuple::from_fn(|i| period[i] as f32),
-    };
+        motion,
+    }
+}
+
+/// [`brute`] over an explicit lattice (for example one whose points move).
+#[must_use]
+pub fn brute_in<const D: usize>(
+    noise: &Noise,
+    lat: &Lattice<f32, D>,
+    cell: [i32; D],
+    local: [f32; D],
+) -> Vec<(f32, u32)> {
+    let c = noise.config();
+    let plan = Plan::new(D, 1, c.metric, Search::Paper, c.period.is_some(), c.jitter);
     let cell_t: Tuple<W32, D> = Tuple::from_fn(|i| Wrapping(cell[i] as u32));
     let local_t: Tuple<f32, D> = Tuple(local);
     let mut all: Vec<(f32, f32, u32)> = (0..7usize.pow(D as u32))
@@ -55,7 +73,7 @@ pub fn brute<const D: usize>(noise: &Noise, cell: [i32; D], local: [f32; D]) -> 
                 rest /= 7;
                 v
             });
-            let (key, f) = feature_at(&plan, &lat, cell_t, local_t, o);
+            let (key, f) = feature_at(&plan, lat, cell_t, local_t, o);
             (key, f.distance, f.id.0)
         })
         .collect();

@@ -16,8 +16,9 @@ pub enum Input {
 
 fn uniforms<const D: usize>(r: &mut Recorder, noise: &Noise) -> Lattice<RecF32, D> {
     let c = noise.config();
+    // The search was planned for jitter up to the configured value: the range stops there.
     let jitter =
-        r.float("jitter", c.jitter, 0.0..=1.0, "How far feature points stray from the cell centres.");
+        r.float("jitter", c.jitter, 0.0..=c.jitter, "How far feature points stray from the cell centres.");
     let seed = noise.seed_offsets();
     let names = ["seed_x", "seed_y", "seed_z", "seed_w"];
     let period = c.period.clone().unwrap_or_else(|| vec![1; D]);
@@ -32,6 +33,7 @@ fn uniforms<const D: usize>(r: &mut Recorder, noise: &Noise) -> Lattice<RecF32, 
                 <RecF32 as worley_shade::Real>::splat(1.0)
             }
         }),
+        motion: None,
     }
 }
 

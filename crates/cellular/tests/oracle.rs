@@ -35,3 +35,35 @@ fn the_papers_search_misses_at_full_jitter() {
     let wrong = mismatches::<2>(&noise(2, 0.5, Search::Paper), 20_000, 6);
     assert_eq!(&wrong[..2], &[0, 0]);
 }
+
+#[test]
+fn moving_points_stay_exact_and_loop_in_one_unit_of_time() {
+    use std::num::Wrapping;
+    use worley_cellular::oracle::{Rng, brute_in, lattice};
+    use worley_cellular::{Motion, nearest};
+    use worley_shade::Tuple;
+
+    let noise = Cellular::default().k(4).seed(11).build().unwrap();
+    let mut rng = Rng(9);
+    let mut moved = 0;
+    for _ in 0..20_000 {
+        let cell: [i32; 2] = std::array::from_fn(|_| rng.cell());
+        let local: [f32; 2] = std::array::from_fn(|_| rng.unit());
+        let (time, amount) = (rng.unit() * 8.0 - 4.0, rng.unit());
+        let motion = Motion::at(time, amount);
+        let lat = lattice::<2>(&noise, Some(motion));
+        let c = Tuple::from_fn(|i| Wrapping(cell[i] as u32));
+        let got = nearest::<f32, 2, 9, 4>(noise.plan(), &lat, c, Tuple(local));
+        let want = brute_in(&noise, &lat, cell, local);
+        for (g, w) in got.iter().zip(&want) {
+            assert_eq!(g.distance, w.0, "moving points at {cell:?} + {local:?}, time {time}");
+        }
+        // One unit of time later every point is back (up to the rounding of the phase).
+        let later = lattice::<2>(&noise, Some(Motion::at(time + 1.0, amount)));
+        let back = nearest::<f32, 2, 9, 4>(noise.plan(), &later, c, Tuple(local));
+        assert!((back[0].distance - got[0].distance).abs() < 1e-5);
+        let still = brute_in(&noise, &lattice::<2>(&noise, None), cell, local);
+        moved += usize::from(still[0].0 != want[0].0);
+    }
+    assert!(moved > 15_000, "points moved for {moved} of 20000 samples");
+}

@@ -126,3 +126,5 @@ fn a_tiled_render_equals_the_untiled_one() {
     assert!(tiled.tiles > 10, "{} tiles", tiled.tiles);
     assert_eq!(whole.words, tiled.words);
 }
+
+mod materials;

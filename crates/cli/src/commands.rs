@@ -1,0 +1,331 @@
+//! The commands, each a function from validated arguments to files or a report.
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result, anyhow, bail};
+use indicatif::{ProgressBar, ProgressStyle};
+use worley_materials::{Material, Preset, all, describe, evaluate, get, set, view_grid};
+use worley_shade::{UniformValues, export, wgsl};
+
+use crate::args::{Backend, Cli, Command, Lang, Look, Preview};
+use crate::backend::Renderer;
+use crate::output::{self, Still, atomic};
+
+/// Runs the command `cli` names.
+pub fn run(cli: Cli) -> Result<()> {
+    let quiet = cli.quiet;
+    match cli.command {
+        Command::List => list(),
+        Command::Params { material } => params(&material),
+        Command::Render { material, output, depth, look } => render(&material, &output, depth, &look, quiet),
+        Command::Animate { material, output, frames, fps, look } => {
+            animate(&material, &output, frames, fps, &look, quiet)
+        }
+        Command::Export { material, lang, output } => export_shader(&material, lang, &output),
+        Command::Gallery { output, size, backend } => gallery(&output, size, backend, quiet),
+        Command::Bench { size, frames, materials } => bench(size, frames, &materials),
+    }
+}
+
+/// A progress bar of `len` steps on standard error, or nothing when `quiet`.
+fn bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(len);
+    pb.set_style(
+        ProgressStyle::with_template("{msg:>12} [{bar:30}] {pos}/{len} {elapsed_precise} (eta {eta})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    pb.set_message(what.to_string());
+    pb
+}
+
+/// A spinner for one long step.
+fn spinner(quiet: bool, what: String) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new_spinner();
+    pb.set_message(what);
+    pb.enable_steady_tick(Duration::from_millis(100));
+    pb
+}
+
+fn list() -> Result<()> {
+    let mut out = String::new();
+    for m in all() {
+        let _ = writeln!(out, "{:<14} {}", m.name(), m.doc());
+    }
+    print!("{out}");
+    Ok(())
+}
+
+fn params(name: &str) -> Result<()> {
+    let m = get(name)?;
+    let mut out = format!("{} — {}\n\n", m.name(), m.doc());
+    for u in m.program().uniforms() {
+        let _ = writeln!(out, "{:<18} {:<44} {}", u.name, describe(u), u.doc);
+    }
+    let _ = writeln!(out, "\nraw channels (EXR): {}", m.channels()[3..].join(", "));
+    print!("{out}");
+    Ok(())
+}
+
+/// The material `name` with the parameters `look` gives: its preset, then `--set`, then the
+/// `--preview` and `--seed` shorthands.
+fn configure(name: &str, look: &Look) -> Result<(&'static dyn Material, UniformValues)> {
+    let m = get(name)?;
+    let mut values = m.defaults();
+    if let Some(path) = &look.preset {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read the preset {}", path.display()))?;
+        let preset =
+            Preset::parse(&text).with_context(|| format!("the preset {} is not valid", path.display()))?;
+        if preset.material != m.name() {
+            bail!("the preset {} is for `{}`, not `{}`", path.display(), preset.material, m.name());
+        }
+        preset.apply(m, &mut values).with_context(|| format!("in the preset {}", path.display()))?;
+    }
+    for s in &look.set {
+        let (k, v) = s.split_once('=').ok_or_else(|| anyhow!("`--set {s}`: write it as NAME=VALUE"))?;
+        set(m, &mut values, k.trim(), v)?;
+    }
+    if let Some(p) = look.preview {
+        values.set_bool("sphere", p == Preview::Sphere)?;
+    }
+    if let Some(seed) = look.seed {
+        values.set_u32("seed", seed)?;
+    }
+    Ok((m, values))
+}
+
+fn render(name: &str, path: &Path, depth: u8, look: &Look, quiet: bool) -> Result<()> {
+    let kind = output::still_kind(path)?;
+    let (m, values) = configure(name, look)?;
+    let (w, h) = look.size;
+    let renderer = Renderer::new(look.backend)?;
+    let pb = spinner(quiet, format!("rendering {} at {w}x{h} on the {}", m.name(), renderer.describe()));
+    let image = renderer.render(m, &values, w, h)?;
+    pb.finish_and_clear();
+    atomic(path, |f| match kind {
+        Still::Png => output::png(f, &image, depth),
+        Still::Exr => output::exr(f, &image),
+    })
+}
+
+/// Where `animate` puts its frames.
+enum Movie {
+    Apng,
+    Gif,
+    Numbered,
+}
+
+fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: bool) -> Result<()> {
+    let text = path.to_string_lossy();
+    let movie = if text.contains("{frame}") {
+        Movie::Numbered
+    } else {
+        match output::extension(path).as_deref() {
+            Some("png" | "apng") => Movie::Apng,
+            Some("gif") => Movie::Gif,
+            _ => bail!(
+                "cannot tell the format of {}: name it .png, .gif, or put {{frame}} in it",
+                path.display()
+            ),
+        }
+    };
+    if !(1..=10_000).contains(&frames) {
+        bail!("--frames must be from 1 to 10000, not {frames}");
+    }
+    if !(fps.is_finite() && (0.1..=240.0).contains(&fps)) {
+        bail!("--fps must be from 0.1 to 240, not {fps}");
+    }
+    let (m, mut values) = configure(name, look)?;
+    let (w, h) = look.size;
+    let renderer = Renderer::new(look.backend)?;
+    let start: f32 = values.get("time").map_or(0.0, |t| f32::from_bits(t[0]));
+    let pb = bar(u64::from(frames), quiet, "frames");
+    let mut images = Vec::new();
+    for i in 0..frames {
+        values.set_f32("time", &[start + i as f32 / frames as f32])?;
+        let image = renderer.render(m, &values, w, h)?;
+        if let Movie::Numbered = movie {
+            let file = text.replace("{frame}", &format!("{i:04}"));
+            atomic(Path::new(&file), |f| output::png(f, &image, 8))?;
+        } else {
+            images.push(image);
+        }
+        pb.inc(1);
+    }
+    pb.finish_and_clear();
+    match movie {
+        Movie::Apng => atomic(path, |f| output::apng(f, &images, fps)),
+        Movie::Gif => atomic(path, |f| output::gif(f, &images, fps)),
+        Movie::Numbered => Ok(()),
+    }
+}
+
+fn export_shader(name: &str, lang: Lang, path: &Path) -> Result<()> {
+    let m = get(name)?;
+    let shader = wgsl::compute(m.program(), "p", 2)?;
+    let lang = match lang {
+        Lang::Wgsl => export::Lang::Wgsl,
+        Lang::Glsl => export::Lang::Glsl,
+        Lang::Hlsl => export::Lang::Hlsl,
+        Lang::Msl => export::Lang::Msl,
+        Lang::Spirv => export::Lang::SpirV,
+    };
+    let code = export::export(&shader, lang)?;
+    if path == Path::new("-") {
+        let export::ShaderCode::Text(text) = code else {
+            bail!("SPIR-V is binary: give a file with -o");
+        };
+        std::io::stdout().write_all(text.as_bytes())?;
+        return Ok(());
+    }
+    atomic(path, |f| Ok(f.write_all(&code.to_bytes())?))
+}
+
+/// Halves an image's colour (2x2 box filter) for the contact sheet.
+fn thumbnail(rgb: &[u8], w: u32, h: u32) -> Vec<u8> {
+    let (tw, th) = (w / 2, h / 2);
+    let mut out = Vec::with_capacity((tw * th * 3) as usize);
+    for y in 0..th {
+        for x in 0..tw {
+            for c in 0..3 {
+                let at =
+                    |dx: u32, dy: u32| u32::from(rgb[(((2 * y + dy) * w + 2 * x + dx) * 3 + c) as usize]);
+                out.push(((at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1) + 2) / 4) as u8);
+            }
+        }
+    }
+    out
+}
+
+fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
+    worley_materials::check_size(size, size)?;
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot make the folder {}", dir.display()))?;
+    let renderer = Renderer::new(backend)?;
+    if !quiet {
+        eprintln!("rendering {} materials at {size}x{size} on the {}", all().len(), renderer.describe());
+    }
+    let pb = bar(all().len() as u64 * 2, quiet, "pictures");
+    let (tw, th) = (size / 2, size / 2);
+    let columns = 4;
+    let rows = (all().len() * 2).div_ceil(columns) as u32;
+    let mut sheet = vec![0u8; (columns as u32 * tw * rows * th * 3) as usize];
+    let mut html = String::from(
+        "<!doctype html>\n<meta charset=\"utf-8\">\n<title>worley gallery</title>\n<style>body{font-family:sans-serif;background:#111;color:#ddd;max-width:1100px;margin:auto}img{width:48%;margin:1%}h2{margin-bottom:0}</style>\n<h1>worley: the paper's cellular materials</h1>\n",
+    );
+    let mut times = Vec::new();
+    for (i, m) in all().iter().enumerate() {
+        let _ = writeln!(html, "<h2>{}</h2>\n<p>{}</p>", m.name(), m.doc());
+        for (j, preview) in [Preview::Flat, Preview::Sphere].into_iter().enumerate() {
+            let mut values = m.defaults();
+            values.set_bool("sphere", preview == Preview::Sphere)?;
+            let t = Instant::now();
+            let image = renderer.render(&**m, &values, size, size)?;
+            times.push(t.elapsed());
+            let file = if j == 0 { format!("{}.png", m.name()) } else { format!("{}_sphere.png", m.name()) };
+            atomic(&dir.join(&file), |f| output::png(f, &image, 8))?;
+            let _ =
+                writeln!(html, "<img src=\"{file}\" alt=\"{} {}\">", m.name(), ["flat", "on a sphere"][j]);
+            let thumb = thumbnail(&image.rgb8(), size, size);
+            let cell = i * 2 + j;
+            let (cx, cy) = ((cell % columns) as u32, (cell / columns) as u32);
+            for y in 0..th {
+                let dst = (((cy * th + y) * columns as u32 * tw + cx * tw) * 3) as usize;
+                sheet[dst..dst + (tw * 3) as usize]
+                    .copy_from_slice(&thumb[(y * tw * 3) as usize..((y + 1) * tw * 3) as usize]);
+            }
+            pb.inc(1);
+        }
+    }
+    pb.finish_and_clear();
+    atomic(&dir.join("gallery.png"), |f| {
+        let mut enc = png::Encoder::new(f, columns as u32 * tw, rows * th);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut w = enc.write_header()?;
+        w.write_image_data(&sheet)?;
+        w.finish()?;
+        Ok(())
+    })?;
+    let _ = writeln!(html, "<p>Rendered by <code>worley gallery</code> on the {}.</p>", renderer.describe());
+    atomic(&dir.join("index.html"), |f| Ok(f.write_all(html.as_bytes())?))?;
+    if !quiet {
+        let total: Duration = times.iter().sum();
+        eprintln!(
+            "wrote {} pictures, gallery.png and index.html to {} in {:.2} s",
+            times.len(),
+            dir.display(),
+            total.as_secs_f64()
+        );
+    }
+    Ok(())
+}
+
+/// One backend for the benchmark: a name and how to render a frame, returning GPU seconds
+/// where the adapter measures them.
+type Frame<'a> = Box<dyn Fn(&dyn Material, &UniformValues) -> Result<Option<f64>> + 'a>;
+
+fn bench(size: u32, frames: u32, only: &[String]) -> Result<()> {
+    worley_materials::check_size(size, size)?;
+    let materials: Vec<&dyn Material> = if only.is_empty() {
+        all().iter().map(|m| &**m).collect()
+    } else {
+        only.iter().map(|n| get(n)).collect::<Result<_, _>>()?
+    };
+    let gpu = worley_gpu::Gpu::new().ok();
+    let cpu = Renderer::Cpu.describe();
+    let mut backends: Vec<(String, Frame<'_>)> = vec![
+        (
+            format!("native ({cpu})"),
+            Box::new(|m, v| m.render(v, size, size).map(|_| None).map_err(Into::into)),
+        ),
+        (
+            "eval (interpreter)".into(),
+            Box::new(|m, v| evaluate(m, v, size, size).map(|_| None).map_err(Into::into)),
+        ),
+    ];
+    if let Some(g) = &gpu {
+        backends.push((
+            format!("GPU ({})", g.adapter().name),
+            Box::new(move |m, v| {
+                let out = g.kernel(m.program(), "p", 2)?.render(&view_grid(size, size), v)?;
+                Ok(out.gpu_seconds)
+            }),
+        ));
+    } else {
+        eprintln!("no GPU adapter found: benchmarking the CPU only");
+    }
+    let mut table = format!("frames per second at {size}x{size}\n\n| material |");
+    for (name, _) in &backends {
+        let _ = write!(table, " {name} |");
+    }
+    let _ = write!(table, "\n|---|{}\n", "---|".repeat(backends.len()));
+    for m in materials {
+        let _ = write!(table, "| {} |", m.name());
+        let values = m.defaults();
+        for (_, frame) in &backends {
+            frame(m, &values)?;
+            let (mut wall, mut gpu_time) = (Duration::ZERO, Some(0.0));
+            for _ in 0..frames.max(1) {
+                let t = Instant::now();
+                let g = frame(m, &values)?;
+                wall += t.elapsed();
+                gpu_time = gpu_time.zip(g).map(|(a, b)| a + b);
+            }
+            let seconds = gpu_time.unwrap_or(wall.as_secs_f64()) / f64::from(frames.max(1));
+            let _ = write!(table, " {:.1} |", 1.0 / seconds);
+        }
+        table.push('\n');
+    }
+    print!("{table}");
+    Ok(())
+}

@@ -1,0 +1,26 @@
+//! `worley`: render, animate and export cellular materials, list their parameters, benchmark
+//! the backends, and make the gallery.
+//!
+//! `main` parses the flags, runs the command, and decides the exit code in one place: 0 on
+//! success, 2 on any error (each reported as one clear message), with no output file left
+//! half-written (files are written to a temporary name, then renamed).
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+mod args;
+mod backend;
+mod commands;
+mod output;
+
+fn main() -> ExitCode {
+    let cli = args::Cli::parse();
+    match commands::run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("worley: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

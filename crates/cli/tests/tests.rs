@@ -1,0 +1,2 @@
+//! Integration tests of the worley binary.
+mod cli;

@@ -1,0 +1,2 @@
+//! Integration tests of worley-materials.
+mod materials;

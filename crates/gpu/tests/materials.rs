@@ -27,7 +27,8 @@ fn materials_on_the_gpu_match_the_cpu() {
             let on_gpu = Image::from_words(w, h, m.channels(), &out.words);
             assert_eq!(on_gpu.data.len(), cpu.data.len(), "{}: same shape", m.name());
             let diffs: Vec<f32> = cpu.data.iter().zip(&on_gpu.data).map(|(a, b)| (a - b).abs()).collect();
-            let beyond = diffs.iter().filter(|&&d| !(d <= TOLERANCE)).count() as f64 / diffs.len() as f64;
+            let beyond =
+                diffs.iter().filter(|&&d| d.is_nan() || d > TOLERANCE).count() as f64 / diffs.len() as f64;
             let within = diffs.iter().copied().filter(|&d| d <= TOLERANCE).fold(0.0, f32::max);
             assert!(beyond <= BORDER_SHARE, "{} (sphere {sphere}): {beyond:.4} of values differ", m.name());
             worst = (worst.0.max(within), worst.1.max(beyond));

@@ -45,36 +45,3 @@ pub fn srgb8(linear: f32) -> u8 {
 pub fn srgb16(linear: f32) -> u16 {
     (encode_srgb(linear) * 65535.0 + 0.5) as u16
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use worley_shade::Tuple;
-
-    #[test]
-    fn ramp_hits_its_stops_and_blends_between() {
-        let stops = [Tuple([0.0f32, 0.0, 0.0]), Tuple([1.0, 0.0, 0.0]), Tuple([1.0, 1.0, 1.0])];
-        assert_eq!(ramp(0.0, stops).0, [0.0, 0.0, 0.0]);
-        assert_eq!(ramp(0.5, stops).0, [1.0, 0.0, 0.0]);
-        assert_eq!(ramp(1.0, stops).0, [1.0, 1.0, 1.0]);
-        assert_eq!(ramp(0.75, stops).0, [1.0, 0.5, 0.5]);
-        assert_eq!(ramp(-3.0, stops).0, [0.0, 0.0, 0.0]);
-    }
-
-    #[test]
-    fn pick_splits_the_unit_interval_evenly() {
-        let pal = [Tuple([0.0f32; 3]), Tuple([1.0; 3]), Tuple([2.0; 3]), Tuple([3.0; 3])];
-        for (t, want) in [(0.0, 0.0), (0.24, 0.0), (0.25, 1.0), (0.6, 2.0), (0.99, 3.0)] {
-            assert_eq!(pick(t, pal).0[0], want, "t = {t}");
-        }
-    }
-
-    #[test]
-    fn srgb_encoding_is_the_standard_curve() {
-        assert_eq!(srgb8(0.0), 0);
-        assert_eq!(srgb8(1.0), 255);
-        assert_eq!(srgb8(0.214_041), 128); // linear 0.214 is sRGB mid-grey
-        assert_eq!(srgb8(f32::NAN), 0);
-        assert_eq!(srgb16(2.0), 65535);
-    }
-}

@@ -82,30 +82,3 @@ impl<R: Real> Mul for Dual<R> {
         Dual { value: self.value * o.value, grad: self.grad * o.value + o.grad * self.value }
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use worley_shade::Tuple;
-
-    /// `f(x, y) = smoothstep(0.2, 0.8, x * y + x^2)` against central differences.
-    #[test]
-    fn chain_rule_matches_finite_differences() {
-        let f = |x: f64, y: f64| {
-            let v = x * y + x * x;
-            let t = ((v - 0.2) / 0.6).clamp(0.0, 1.0);
-            t * t * (3.0 - 2.0 * t)
-        };
-        for &(x, y) in &[(0.3f32, 0.7f32), (0.5, 0.4), (0.2, 0.9)] {
-            let dx = Dual { value: x, grad: Tuple([1.0, 0.0]) };
-            let dy = Dual { value: y, grad: Tuple([0.0, 1.0]) };
-            let d = (dx * dy + dx.square()).smoothstep(0.2, 0.8);
-            let h = 1e-4;
-            let gx = (f(x as f64 + h, y as f64) - f(x as f64 - h, y as f64)) / (2.0 * h);
-            let gy = (f(x as f64, y as f64 + h) - f(x as f64, y as f64 - h)) / (2.0 * h);
-            assert!((d.value as f64 - f(x as f64, y as f64)).abs() < 1e-6);
-            assert!((d.grad.0[0] as f64 - gx).abs() < 1e-3, "d/dx at {x},{y}: {} vs {gx}", d.grad.0[0]);
-            assert!((d.grad.0[1] as f64 - gy).abs() < 1e-3, "d/dy at {x},{y}: {} vs {gy}", d.grad.0[1]);
-        }
-    }
-}

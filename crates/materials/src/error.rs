@@ -83,18 +83,3 @@ fn edit_distance(a: &str, b: &str) -> usize {
     }
     row[b.len()]
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn typos_get_a_suggestion_and_nonsense_does_not() {
-        let names = ["stone", "stained_glass", "tiles", "hammered"];
-        assert_eq!(closest("stoen", names).as_deref(), Some("stone"));
-        assert_eq!(closest("staind_glass", names).as_deref(), Some("stained_glass"));
-        assert_eq!(closest("tile", names).as_deref(), Some("tiles"));
-        assert_eq!(closest("xyzzyq", names), None);
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-    }
-}

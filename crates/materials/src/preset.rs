@@ -116,28 +116,3 @@ impl Preset {
         toml::to_string(self).expect("a preset is plain data")
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn presets_round_trip_and_report_where_they_are_wrong() {
-        let stone = crate::get("stone").unwrap();
-        let p = Preset::parse("material = \"stone\"\n[params]\nscale = 6\nsphere = true\ncolor_mortar = [0.1, 0.2, 0.3]\nseed = 3\n").unwrap();
-        let v = p.values(stone).unwrap();
-        assert_eq!(v.get("scale").unwrap(), [6.0f32.to_bits()]);
-        assert_eq!(v.get("sphere").unwrap(), [1]);
-        let back = Preset::parse(&Preset::capture(stone, &v).to_toml()).unwrap();
-        assert_eq!(back.values(stone).unwrap(), v);
-
-        let e = Preset::parse("material = \"stone\"\n[params]\nscale = = 6\n").unwrap_err();
-        assert!(e.to_string().contains("line 3"), "{e}");
-        let e =
-            Preset::parse("material = \"stone\"\n[params]\nscale = 99\n").unwrap().values(stone).unwrap_err();
-        assert_eq!(e.to_string(), "`scale` must be from 0.25 to 64, not 99");
-        let e = Preset::parse("material = \"stone\"\n[params]\nscale = { a = 1 }\n").unwrap().values(stone);
-        assert!(matches!(e, Err(PresetError::Kind { .. })));
-        assert!(Preset::parse("material = \"stone\"\ncolour = 1\n").is_err(), "unknown keys are refused");
-    }
-}

@@ -100,19 +100,3 @@ pub fn describe(u: &Uniform) -> String {
         UniformKind::Color { default: [r, g, b] } => format!("colour (linear RGB), default {r},{g},{b}"),
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn colours_parse_as_linear_triples_or_srgb_hex() {
-        assert_eq!(parse_color("0.5, 0, 1"), Some([0.5, 0.0, 1.0]));
-        assert_eq!(parse_color("#ffffff"), Some([1.0, 1.0, 1.0]));
-        let grey = parse_color("#808080").unwrap();
-        assert!((grey[0] - 0.2158).abs() < 1e-3, "{grey:?}");
-        assert_eq!(parse_color("#fff"), None);
-        assert_eq!(parse_color("1,2,3"), None);
-        assert_eq!(parse_color("red"), None);
-    }
-}

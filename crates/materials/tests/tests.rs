@@ -1,2 +1,4 @@
 //! Integration tests of worley-materials.
+
 mod materials;
+mod pieces;

@@ -49,7 +49,7 @@ fn pick_splits_the_unit_interval_evenly() {
 fn srgb_encoding_is_the_standard_curve() {
     assert_eq!(srgb8(0.0), 0);
     assert_eq!(srgb8(1.0), 255);
-    assert_eq!(srgb8(0.214_041), 128); // linear 0.214 is sRGB mid-grey
+    assert_eq!(srgb8(0.215_861), 128); // sRGB 128/255 is linear 0.2159
     assert_eq!(srgb8(f32::NAN), 0);
     assert_eq!(srgb16(2.0), 65535);
 }
@@ -78,7 +78,7 @@ fn presets_round_trip_and_report_where_they_are_wrong() {
     let p = Preset::parse(text).unwrap();
     let v = p.values(stone).unwrap();
     assert_eq!(v.get("scale").unwrap(), [6.0f32.to_bits()]);
-    assert_eq!(v.get("sphere").unwrap(), [1]);
+    assert_eq!(v.get("sphere").unwrap(), [u32::MAX], "true is all ones, as in WGSL masks");
     let back = Preset::parse(&Preset::capture(stone, &v).to_toml()).unwrap();
     assert_eq!(back.values(stone).unwrap(), v);
 

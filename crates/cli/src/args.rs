@@ -42,6 +42,7 @@ pub enum Command {
         #[arg(long, default_value_t = 8, value_parser = parse_depth)]
         depth: u8,
         #[command(flatten)]
+        /// How it is rendered.
         look: Look,
     },
     /// Render a looping animation (one loop of the points' motion) to an animated PNG, a GIF,
@@ -59,6 +60,7 @@ pub enum Command {
         #[arg(long, default_value_t = 24.0)]
         fps: f32,
         #[command(flatten)]
+        /// How it is rendered.
         look: Look,
     },
     /// Write a material's shader for another engine.
@@ -90,6 +92,13 @@ pub enum Command {
         /// Only these materials (default: all).
         #[arg(long = "material")]
         materials: Vec<String>,
+    },
+    /// Open the interactive viewer (`worley-viewer`), passing it the rest of the line
+    /// (`worley view -- --help` lists its options).
+    View {
+        /// The viewer's options.
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<std::ffi::OsString>,
     },
 }
 
@@ -161,7 +170,7 @@ fn parse_depth(s: &str) -> Result<u8, String> {
 }
 
 /// Parses `WIDTHxHEIGHT`.
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let bad = || format!("`{s}` is not a size like 512x512");
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let (w, h): (u32, u32) = (w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?);

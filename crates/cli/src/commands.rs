@@ -10,9 +10,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use worley_materials::{Material, Preset, all, describe, evaluate, get, set, view_grid};
 use worley_shade::{UniformValues, export, wgsl};
 
-use crate::args::{Backend, Cli, Command, Lang, Look, Preview};
+use worley_cli::args::{Backend, Cli, Command, Lang, Look, Preview};
+use worley_cli::output::{self, Still, atomic};
+
 use crate::backend::Renderer;
-use crate::output::{self, Still, atomic};
 
 /// Runs the command `cli` names.
 pub fn run(cli: Cli) -> Result<()> {
@@ -27,6 +28,25 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Export { material, lang, output } => export_shader(&material, lang, &output),
         Command::Gallery { output, size, backend } => gallery(&output, size, backend, quiet),
         Command::Bench { size, frames, materials } => bench(size, frames, &materials),
+        Command::View { args } => view(&args),
+    }
+}
+
+/// Runs the viewer, `worley-viewer`, found beside this program or on the `PATH`.
+fn view(args: &[std::ffi::OsString]) -> Result<()> {
+    let name = format!("worley-viewer{}", std::env::consts::EXE_SUFFIX);
+    let beside = std::env::current_exe().ok().and_then(|e| e.parent().map(|d| d.join(&name)));
+    let program = beside.filter(|p| p.is_file()).unwrap_or_else(|| name.clone().into());
+    let status = std::process::Command::new(&program).args(args).status().map_err(|e| {
+        anyhow!(
+            "cannot start {}: {e} (build it with `cargo build --release -p worley-viewer`, or run `cargo run --release -p worley-viewer`)",
+            program.display()
+        )
+    })?;
+    match status.code() {
+        Some(0) => Ok(()),
+        Some(code) => bail!("the viewer exited with code {code}"),
+        None => bail!("the viewer was stopped by a signal"),
     }
 }
 

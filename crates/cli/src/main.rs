@@ -9,10 +9,10 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-mod args;
 mod backend;
 mod commands;
-mod output;
+
+use worley_cli::args;
 
 fn main() -> ExitCode {
     let cli = args::Cli::parse();

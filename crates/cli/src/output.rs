@@ -11,6 +11,19 @@ use worley_materials::Image;
 /// Writes `path` through `write`, to a temporary file in the same folder that is renamed into
 /// place only when everything was written.
 pub fn atomic(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>) -> Result<()> {
+    let dir = check_writable(path)?;
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.{}.part", std::process::id()));
+    let result = write_then_rename(&tmp, path, write);
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// Checks that `path` names a file in an existing folder (what [`atomic`] needs), returning
+/// the folder; for failing before long work rather than after it.
+pub fn check_writable(path: &Path) -> Result<&Path> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -21,13 +34,7 @@ pub fn atomic(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()
     if path.is_dir() {
         bail!("cannot write {}: it is a folder", path.display());
     }
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.part", std::process::id()));
-    let result = write_then_rename(&tmp, path, write);
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    Ok(dir)
 }
 
 fn write_then_rename(

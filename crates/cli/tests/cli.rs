@@ -215,3 +215,24 @@ fn bad_input_is_a_clear_message_exit_code_2_and_no_file() {
     let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert!(names.iter().all(|n| !n.to_string_lossy().ends_with(".part")), "{names:?}");
 }
+
+#[test]
+fn view_runs_the_viewer_or_says_how_to_get_it() {
+    // Beside the binary (cargo builds the workspace's binaries into one folder).
+    let beside = Path::new(env!("CARGO_BIN_EXE_worley")).with_file_name("worley-viewer");
+    if beside.is_file() {
+        let help = ok(&["view", "--", "--help"]);
+        assert!(help.contains("--screenshot") && help.contains("--material"), "{help}");
+    }
+    // A `worley` alone, with no viewer beside it or on the PATH.
+    let dir = scratch("view");
+    let alone = dir.join("worley");
+    std::fs::copy(env!("CARGO_BIN_EXE_worley"), &alone).unwrap();
+    let out = Command::new(&alone).args(["view"]).env("PATH", "").output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cannot start worley-viewer") && err.contains("cargo build --release -p worley-viewer"),
+        "{err}"
+    );
+}

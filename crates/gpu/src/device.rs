@@ -59,15 +59,19 @@ impl std::fmt::Display for AdapterSummary {
     }
 }
 
-/// A device and queue, with the compute pipelines made on it.
+/// A device and queue, with the compute pipelines made on it. Cloning is cheap and shares the
+/// device and its pipeline cache.
+#[derive(Clone)]
 pub struct Gpu {
+    instance: wgpu::Instance,
+    adapter: wgpu::Adapter,
     pub(crate) device: wgpu::Device,
     pub(crate) queue: wgpu::Queue,
     pub(crate) limits: wgpu::Limits,
     summary: AdapterSummary,
-    pub(crate) pipelines: Mutex<HashMap<String, Arc<wgpu::ComputePipeline>>>,
-    created: AtomicUsize,
-    pub(crate) errors: Arc<Mutex<Option<String>>>,
+    pipelines: Arc<Mutex<HashMap<String, Arc<wgpu::ComputePipeline>>>>,
+    created: Arc<AtomicUsize>,
+    errors: Arc<Mutex<Option<String>>>,
 }
 
 impl std::fmt::Debug for Gpu {
@@ -95,10 +99,16 @@ fn pick_adapter(instance: &wgpu::Instance, backends: wgpu::Backends) -> Result<w
 }
 
 impl Gpu {
-    /// Finds an adapter (honouring `WGPU_BACKEND` and `WGPU_ADAPTER_NAME`) and opens a device
-    /// with timestamps where available.
+    /// Finds an adapter (honouring `WGPU_BACKEND` and `WGPU_ADAPTER_NAME`; without
+    /// `WGPU_BACKEND`, Vulkan, Metal or DX12, not OpenGL) and opens a device with timestamps
+    /// where available.
     pub fn new() -> Result<Gpu, GpuError> {
-        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        // OpenGL only when asked for: its compute support is partial, and a GL adapter found
+        // headless cannot present to a window.
+        if std::env::var_os("WGPU_BACKEND").is_none() {
+            desc.backends &= wgpu::Backends::PRIMARY;
+        }
         let backends = desc.backends;
         let instance = wgpu::Instance::new(desc);
         let adapter = pick_adapter(&instance, backends)?;
@@ -129,14 +139,29 @@ impl Gpu {
             timestamps,
         };
         Ok(Gpu {
+            instance,
+            adapter,
             device,
             queue,
             limits,
             summary,
-            pipelines: Mutex::new(HashMap::new()),
-            created: AtomicUsize::new(0),
+            pipelines: Arc::default(),
+            created: Arc::default(),
             errors,
         })
+    }
+
+    /// The wgpu instance, adapter, device and queue, for a renderer that should draw on the
+    /// same device (a window sampling what the pipelines write).
+    #[must_use]
+    pub fn handles(&self) -> (wgpu::Instance, wgpu::Adapter, wgpu::Device, wgpu::Queue) {
+        (self.instance.clone(), self.adapter.clone(), self.device.clone(), self.queue.clone())
+    }
+
+    /// The device.
+    #[must_use]
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
     }
 
     /// The adapter in use.

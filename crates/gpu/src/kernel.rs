@@ -9,9 +9,9 @@ use worley_shade::{Grid, Program, UniformValues};
 use crate::device::{Gpu, GpuError};
 
 /// A compiled program, ready to render grids; made by [`Gpu::kernel`].
-#[derive(Debug)]
-pub struct Kernel<'g> {
-    gpu: &'g Gpu,
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    gpu: Gpu,
     shader: ComputeShader,
     pipeline: Arc<wgpu::ComputePipeline>,
 }
@@ -41,14 +41,19 @@ impl Gpu {
     /// The program as a compute pipeline over a `dims`-dimensional grid (1 to 3), the input
     /// `position` taking the grid point. The pipeline is compiled on first use and shared by
     /// every kernel of the same shader.
-    pub fn kernel(&self, program: &Program, position: &str, dims: u32) -> Result<Kernel<'_>, GpuError> {
+    pub fn kernel(&self, program: &Program, position: &str, dims: u32) -> Result<Kernel, GpuError> {
         let shader = wgsl::compute(program, position, dims)?;
         let pipeline = self.pipeline(&shader.source)?;
-        Ok(Kernel { gpu: self, shader, pipeline })
+        Ok(Kernel { gpu: self.clone(), shader, pipeline })
     }
 }
 
-fn buffer(device: &wgpu::Device, label: &str, size: u64, usage: wgpu::BufferUsages) -> wgpu::Buffer {
+pub(crate) fn buffer(
+    device: &wgpu::Device,
+    label: &str,
+    size: u64,
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
         size,
@@ -57,11 +62,16 @@ fn buffer(device: &wgpu::Device, label: &str, size: u64, usage: wgpu::BufferUsag
     })
 }
 
-impl Kernel<'_> {
+impl Kernel {
     /// The compute shader this kernel runs.
     #[must_use]
     pub fn shader(&self) -> &ComputeShader {
         &self.shader
+    }
+
+    /// The compute pipeline.
+    pub(crate) fn pipeline(&self) -> &wgpu::ComputePipeline {
+        &self.pipeline
     }
 
     /// Most samples one dispatch may write, from the device's buffer limits.
@@ -159,7 +169,7 @@ impl Kernel<'_> {
                     let index = self.gpu.queue.submit([enc.finish()]);
                     let tile = self.read(&readback, n, index)?;
                     if let (Some(t), Some(total)) = (&timer, gpu_seconds.as_mut()) {
-                        *total += t.seconds(self.gpu)?;
+                        *total += t.seconds(&self.gpu)?;
                     }
                     scatter(&mut words, &tile, grid.size, [bx, by, bz], size, wps);
                     tiles += 1;
@@ -171,7 +181,7 @@ impl Kernel<'_> {
 
     /// Waits for submission `index` and reads the first `n` bytes of `buf` as words.
     fn read(&self, buf: &wgpu::Buffer, n: u64, index: wgpu::SubmissionIndex) -> Result<Vec<u32>, GpuError> {
-        let words = map_words(self.gpu, buf, n, index)?;
+        let words = map_words(&self.gpu, buf, n, index)?;
         if let Some(e) = self.gpu.take_error() {
             return Err(GpuError::Wgpu(e));
         }
@@ -186,6 +196,17 @@ fn map_words(
     n: u64,
     index: wgpu::SubmissionIndex,
 ) -> Result<Vec<u32>, GpuError> {
+    let bytes = map_bytes(gpu, buf, n, index)?;
+    Ok(bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect())
+}
+
+/// Maps `buf`, waits for `index`, and copies out its first `n` bytes.
+pub(crate) fn map_bytes(
+    gpu: &Gpu,
+    buf: &wgpu::Buffer,
+    n: u64,
+    index: wgpu::SubmissionIndex,
+) -> Result<Vec<u8>, GpuError> {
     let (tx, rx) = mpsc::channel();
     buf.slice(..n).map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
@@ -196,12 +217,9 @@ fn map_words(
     rx.recv_timeout(Duration::from_secs(10))
         .map_err(|_| GpuError::Wgpu("the buffer was never mapped".into()))?
         .map_err(|e| GpuError::Wgpu(format!("mapping the output: {e}")))?;
-    let words = {
-        let view = buf.slice(..n).get_mapped_range().map_err(|e| GpuError::Wgpu(e.to_string()))?;
-        view.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
-    };
+    let bytes = buf.slice(..n).get_mapped_range().map_err(|e| GpuError::Wgpu(e.to_string()))?.to_vec();
     buf.unmap();
-    Ok(words)
+    Ok(bytes)
 }
 
 /// Copies a tile's samples into their places in the whole grid's output.

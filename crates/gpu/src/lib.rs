@@ -12,6 +12,12 @@
 //! The output is the layout `worley_shade::Evaluator::run_grid` gives on the CPU: 32-bit words,
 //! all output components of a sample, sample after sample.
 //!
+//! For a window, [`Canvas`] keeps the picture on the GPU: the kernel's first three outputs
+//! (linear RGB) go into an `Rgba16Float` texture, linear or sRGB-encoded, that a renderer on the
+//! same device samples
+//! ([`Gpu::handles`] gives a renderer that device), with only the uniform values uploaded per
+//! frame.
+//!
 //! ## Parity with the CPU
 //!
 //! The tests render the cellular case table (F1..F4 with deltas, gradients, cell coordinates,
@@ -38,15 +44,19 @@
 //! `scripts/gpu-bench.sh` runs the same binary on a machine with a real GPU; no such machine
 //! has run it yet, so there are no real-GPU figures here.
 
+mod canvas;
 mod device;
 mod kernel;
 
+pub use canvas::{CANVAS_FORMAT, Canvas, Encoding};
 pub use device::{AdapterSummary, Gpu, GpuError, test_gpu};
 pub use kernel::{Kernel, Rendered};
+/// The wgpu this crate is built on, for code that shares its device.
+pub use wgpu;
 
-/// Waits for a wgpu future. On native backends every wgpu future is ready at once; the loop
-/// only yields in case one is not.
-pub(crate) fn block_on<F: std::future::Future>(fut: F) -> F::Output {
+/// Waits for a wgpu future (for code sharing the device, such as a window's renderer). On
+/// native backends every wgpu future is ready at once; the loop only yields in case one is not.
+pub fn block_on<F: std::future::Future>(fut: F) -> F::Output {
     let mut fut = std::pin::pin!(fut);
     let mut cx = std::task::Context::from_waker(std::task::Waker::noop());
     loop {

@@ -1,5 +1,7 @@
 //! Every material on the GPU against the native CPU render, and sliders that never rebuild.
 
+use worley_gpu::Encoding;
+use worley_materials::color::srgb8;
 use worley_materials::{Image, all, set, view_grid};
 
 use super::gpu;
@@ -50,4 +52,51 @@ fn moving_a_parameter_reuses_the_pipeline() {
     let after = again.render(&view_grid(32, 32), &v).unwrap().words;
     assert_ne!(before, after, "the parameter changes the picture");
     assert_eq!(gpu.pipelines_created(), built, "no new pipeline");
+}
+
+#[test]
+fn a_canvas_holds_the_kernels_colour() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (70, 45); // not a multiple of the workgroup size
+    let mut canvas = worley_gpu::Canvas::new(&gpu, w, h, Encoding::Linear).unwrap();
+    let mut encoded = worley_gpu::Canvas::new(&gpu, w, h, Encoding::Srgb).unwrap();
+    for name in ["tiles", "stone"] {
+        let m = worley_materials::get(name).unwrap();
+        let v = m.defaults();
+        let kernel = gpu.kernel(m.program(), "p", 2).unwrap();
+        let words = kernel.render(&view_grid(w, h), &v).unwrap().words;
+        let built = gpu.pipelines_created();
+        canvas.draw(&kernel, &view_grid(w, h), &v).unwrap();
+        encoded.draw(&kernel, &view_grid(w, h), &v).unwrap();
+        let texels = canvas.read().unwrap();
+        let srgb = encoded.read().unwrap();
+        assert_eq!(texels.len(), (w * h * 4) as usize);
+        let stride = words.len() / (w * h) as usize;
+        for (i, t) in texels.chunks_exact(4).enumerate() {
+            for c in 0..3 {
+                let want = f32::from_bits(words[i * stride + c]).clamp(0.0, 1.0);
+                // Half floats keep 11 bits.
+                assert!(
+                    (t[c] - want).abs() <= want * 1e-3 + 1e-6,
+                    "{name} texel {i}.{c}: {} vs {want}",
+                    t[c]
+                );
+                // Rounding to 8 bits (half a level), half floats and the GPU's pow.
+                let s = srgb[i * 4 + c];
+                assert!(
+                    (f32::from(srgb8(want)) - s * 255.0).abs() < 0.75,
+                    "{name} texel {i}.{c}: sRGB {s} of {want}"
+                );
+            }
+            assert_eq!(t[3], 1.0);
+        }
+        assert_eq!(gpu.pipelines_created(), built, "drawing builds no pipeline");
+    }
+    let e = canvas.draw(
+        &gpu.kernel(worley_materials::get("cells").unwrap().program(), "p", 2).unwrap(),
+        &view_grid(8, 8),
+        &worley_materials::get("cells").unwrap().defaults(),
+    );
+    assert!(e.unwrap_err().to_string().contains("70x45"), "a grid of the wrong size is refused");
+    assert!(worley_gpu::Canvas::new(&gpu, 0, 10, Encoding::Linear).is_err());
 }

@@ -9,6 +9,10 @@
 //! The algorithm ([`basis::nearest`]) is generic over [`worley_shade::Real`]: the same source
 //! runs as scalar `f32`, as 16 SIMD lanes, and recorded as a GPU program.
 //!
+//! Worley's original point process, a Poisson number of points per cell, is [`Poisson`]: an
+//! exact search in scalar code on the CPU, the isotropic reference the jittered grid is
+//! measured against (`worley-quality` has the measurements).
+//!
 //! ```
 //! use worley_cellular::Cellular;
 //!
@@ -74,10 +78,12 @@ mod metric;
 pub mod network;
 mod noise;
 pub mod oracle;
+pub mod poisson;
 mod program;
 
 pub use basis::{Feature, Lattice, Motion, feature_at, nearest, split};
 pub use exact::{Plan, Search};
 pub use metric::Metric;
 pub use noise::{Cellular, CellularError, Field, Noise, Region, Sample};
+pub use poisson::{DensityError, Poisson, PoissonFeature};
 pub use program::Input;

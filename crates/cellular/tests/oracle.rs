@@ -1,7 +1,8 @@
 //! The exact search against the brute-force oracle, and the paper's search's misses.
 
-use worley_cellular::oracle::mismatches;
-use worley_cellular::{Cellular, Metric, Noise, Search};
+use worley_cellular::oracle::{Rng, mismatches};
+use worley_cellular::poisson::euclidean;
+use worley_cellular::{Cellular, Metric, Noise, Poisson, Search};
 
 fn noise(dims: usize, jitter: f32, search: Search) -> Noise {
     Cellular::default().dims(dims).k(4).jitter(jitter).search(search).seed(7).build().unwrap()
@@ -66,4 +67,43 @@ fn moving_points_stay_exact_and_loop_in_one_unit_of_time() {
         moved += usize::from(still[0].0 != want[0].0);
     }
     assert!(moved > 15_000, "points moved for {moved} of 20000 samples");
+}
+
+/// Every feature point of the cells within `reach` of `p`'s cell, nearest first.
+fn poisson_brute<const D: usize>(process: &Poisson<D>, p: [f32; D], reach: i32) -> Vec<f32> {
+    let cell: [i32; D] = std::array::from_fn(|a| p[a].floor() as i32);
+    let side = 2 * reach + 1;
+    let mut all = Vec::new();
+    for i in 0..side.pow(D as u32) {
+        let mut rest = i;
+        let c: [i32; D] = std::array::from_fn(|a| {
+            let o = rest % side - reach;
+            rest /= side;
+            cell[a] + o
+        });
+        process.points_in(c, |q, _| all.push(euclidean(p, q)));
+    }
+    all.sort_by(f32::total_cmp);
+    all
+}
+
+#[test]
+fn the_poisson_search_matches_the_oracle() {
+    let mut rng = Rng(11);
+    for density in [0.25, 1.0, 4.0] {
+        let two = Poisson::<2>::new(density, 3).unwrap();
+        let three = Poisson::<3>::new(density, 3).unwrap();
+        for i in 0..20_000 {
+            let p2 = [rng.cell() as f32 + rng.unit(), rng.cell() as f32 + rng.unit()];
+            let want = poisson_brute(&two, p2, 7);
+            let got: Vec<f32> = two.nearest(p2, 4).iter().map(|f| f.distance).collect();
+            assert_eq!(got, want[..4], "2D, density {density}, {p2:?}");
+            if i % 10 == 0 {
+                let p3 = [rng.cell() as f32 + rng.unit(), rng.cell() as f32 + rng.unit(), rng.unit()];
+                let want = poisson_brute(&three, p3, 4);
+                let got: Vec<f32> = three.nearest(p3, 4).iter().map(|f| f.distance).collect();
+                assert_eq!(got, want[..4], "3D, density {density}, {p3:?}");
+            }
+        }
+    }
 }

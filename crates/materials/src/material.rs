@@ -9,7 +9,7 @@ use crate::error::MaterialError;
 use crate::image::Image;
 use crate::params::{Layout, Params, Probe};
 use crate::render;
-use crate::view::{Texel, View};
+use crate::view::{Surface, Texel, View};
 
 /// What a material computes at one texel: its colour and its raw channels.
 #[derive(Clone, Copy, Debug)]
@@ -18,6 +18,15 @@ pub struct Shaded<R: Real> {
     pub color: Vec3<R>,
     /// The values named by [`Shader::CHANNELS`] (the rest are ignored).
     pub channels: [R; 4],
+}
+
+impl<R: Real> Shaded<R> {
+    /// `surface` at `t` under `view`'s light (see [`View::light`]), with its channels.
+    #[inline(always)]
+    #[must_use]
+    pub fn lit(view: &View<R>, t: &Texel<R>, surface: &Surface<R>, lit: bool) -> Self {
+        Shaded { color: view.light(t, surface, lit), channels: surface.channels }
+    }
 }
 
 /// A material's shading code, generic over the executor: scalar `f32`, SIMD lanes, or the
@@ -43,8 +52,7 @@ pub trait Shader: Sized + Send + Sync + 'static {
 /// The whole pixel: the view's parameters, the texel at screen position `pos`, the shading.
 #[inline(always)]
 pub fn pixel<S: Shader, R: Real>(s: &S, p: &mut impl Params<R>, pos: Vec2<R>) -> Shaded<R> {
-    let view = View::declare(p);
-    let t = view.texel(pos);
+    let (view, t) = View::at(p, pos);
     s.shade(p, &view, &t)
 }
 
@@ -105,7 +113,7 @@ impl<S: Shader> Entry<S> {
     }
 
     fn check(&self, values: &UniformValues) -> Result<(), MaterialError> {
-        if values.words().len() == self.defaults().words().len() {
+        if values.words().len() == self.layout().words() {
             Ok(())
         } else {
             Err(MaterialError::Values { material: S::NAME })

@@ -23,6 +23,19 @@ pub trait Params<R: Real> {
     fn color(&mut self, name: &str, default: [f32; 3], doc: &str) -> Vec3<R>;
     /// An on/off parameter.
     fn toggle(&mut self, name: &str, default: bool, doc: &str) -> R::M;
+    /// `N` colour parameters at once: a ramp's stops, a palette.
+    #[inline(always)]
+    fn colors<const N: usize>(
+        &mut self,
+        names: [&str; N],
+        defaults: [[f32; 3]; N],
+        docs: [&str; N],
+    ) -> [Vec3<R>; N] {
+        worley_shade::array(
+            #[inline(always)]
+            |i| self.color(names[i], defaults[i], docs[i]),
+        )
+    }
 }
 
 impl Params<RecF32> for Recorder {
@@ -75,6 +88,7 @@ impl Params<f32> for Probe {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Layout {
     offsets: Vec<usize>,
+    words: usize,
 }
 
 impl Layout {
@@ -95,7 +109,13 @@ impl Layout {
             .iter()
             .map(|n| at.iter().find(|(m, _)| m == n).unwrap_or_else(|| panic!("`{n}` is a uniform")).1)
             .collect();
-        Layout { offsets }
+        Layout { offsets, words: offset }
+    }
+
+    /// The number of words all the program's uniforms take.
+    #[must_use]
+    pub fn words(&self) -> usize {
+        self.words
     }
 
     /// A reader of `values` for one run of the shading code.

@@ -96,6 +96,15 @@ impl<R: Real> View<R> {
         View { sphere, center: worley_shade::Tuple([cx, cy]), zoom, light, ambient, time }
     }
 
+    /// Declares the view's parameters and returns it with the texel seen at screen position
+    /// `pos`: the start of every pixel.
+    #[inline(always)]
+    pub fn at(p: &mut impl Params<R>, pos: Vec2<R>) -> (Self, Texel<R>) {
+        let view = View::declare(p);
+        let t = view.texel(pos);
+        (view, t)
+    }
+
     /// The texel seen at screen position `p`.
     #[inline(always)]
     #[must_use]

@@ -54,6 +54,6 @@ impl Shader for Fractal {
             shininess: R::splat(8.0),
             channels: [height.value, R::zero(), R::zero(), R::zero()],
         };
-        Shaded { color: view.light(t, &surface, true), channels: surface.channels }
+        Shaded::lit(view, t, &surface, true)
     }
 }

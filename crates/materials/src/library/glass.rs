@@ -80,10 +80,7 @@ impl StainedGlass {
             [0.03, 0.35, 0.08],
             [0.35, 0.03, 0.40],
         ];
-        let palette: [Vec3<R>; 5] = worley_shade::array(
-            #[inline(always)]
-            |i| p.color(names[i], defaults[i], "One colour of the palette panes are picked from."),
-        );
+        let palette = p.colors(names, defaults, ["One colour of the palette panes are picked from."; 5]);
         let cn = f[0].cellnoise();
         let came = R::one() - (f2 - f1).smoothstep(lead, lead + 0.04);
         let thickness = (f1 * cloud).min(R::one()) * 0.6 + cn.0[1] * 0.15;
@@ -108,8 +105,7 @@ impl Shader for StainedGlass {
     fn program(&self) -> Result<Program, ShadeError> {
         let cells = Program::record("stained_glass_cells", |r| {
             let pos = r.input("p");
-            let view = View::declare(r);
-            let t = view.texel(pos);
+            let (view, t) = View::at(r, pos);
             let pane = self.pane(r, &view, &t);
             r.output("tint", pane.tint);
             r.output("opacity", pane.opacity);

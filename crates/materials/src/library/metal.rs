@@ -41,6 +41,6 @@ impl Shader for Hammered {
             shininess,
             channels: [f1.value, f2.value, height.value, R::zero()],
         };
-        Shaded { color: view.light(t, &surface, true), channels: surface.channels }
+        Shaded::lit(view, t, &surface, true)
     }
 }

@@ -1,7 +1,7 @@
 //! Colour mappings of the basis functions: the paper's examples (a) and (b), and Worley's
 //! weighted sum of F1..F4.
 
-use worley_shade::{Real, Vec3};
+use worley_shade::Real;
 
 use crate::cells::Cells;
 use crate::color::ramp;
@@ -9,19 +9,12 @@ use crate::material::{Shaded, Shader};
 use crate::params::Params;
 use crate::view::{Surface, Texel, View};
 
-/// Three colour parameters making a ramp, darkest first.
-#[inline(always)]
-fn three<R: Real>(p: &mut impl Params<R>, names: [&str; 3], defaults: [[f32; 3]; 3]) -> [Vec3<R>; 3] {
-    let docs = [
-        "Colour at the low end of the ramp.",
-        "Colour in the middle of the ramp.",
-        "Colour at the high end of the ramp.",
-    ];
-    worley_shade::array(
-        #[inline(always)]
-        |i| p.color(names[i], defaults[i], docs[i]),
-    )
-}
+/// What each of a ramp's three colour parameters is.
+const RAMP_DOCS: [&str; 3] = [
+    "Colour at the low end of the ramp.",
+    "Colour in the middle of the ramp.",
+    "Colour at the high end of the ramp.",
+];
 
 /// (a) F1 through a colour ramp: round cells, dark at their feature points, bright where
 /// they meet.
@@ -42,16 +35,13 @@ impl Shader for CellRamp {
         let f1 = self.cells.nearest(&c, t.uv, 0)[0].distance;
         let contrast =
             p.float("contrast", 1.25, 0.1..=4.0, "How fast the colour climbs the ramp away from a point.");
-        let stops = three(
-            p,
+        let stops = p.colors(
             ["color_center", "color_middle", "color_edge"],
             [[0.005, 0.012, 0.06], [0.02, 0.30, 0.40], [1.0, 0.80, 0.35]],
+            RAMP_DOCS,
         );
         let z = R::zero();
-        Shaded {
-            color: view.light(t, &Surface::matte(ramp(f1 * contrast, stops), [f1, z, z, z]), false),
-            channels: [f1, z, z, z],
-        }
+        Shaded::lit(view, t, &Surface::matte(ramp(f1 * contrast, stops), [f1, z, z, z]), false)
     }
 }
 
@@ -74,17 +64,13 @@ impl Shader for Borders {
         let f = self.cells.nearest(&c, t.uv, 0);
         let (f1, f2) = (f[0].distance, f[1].distance);
         let width = p.float("width", 0.45, 0.02..=2.0, "How far the glow reaches into the cells, in cells.");
-        let stops = three(
-            p,
+        let stops = p.colors(
             ["color_vein", "color_glow", "color_cell"],
             [[1.0, 0.92, 0.70], [0.60, 0.06, 0.02], [0.010, 0.002, 0.006]],
+            RAMP_DOCS,
         );
         let z = R::zero();
-        let albedo = ramp((f2 - f1) / width, stops);
-        Shaded {
-            color: view.light(t, &Surface::matte(albedo, [f1, f2, z, z]), false),
-            channels: [f1, f2, z, z],
-        }
+        Shaded::lit(view, t, &Surface::matte(ramp((f2 - f1) / width, stops), [f1, f2, z, z]), false)
     }
 }
 
@@ -113,12 +99,12 @@ impl Shader for Weighted {
                 + p.float(names[i], defaults[i], -4.0..=4.0, "Weight of this basis function in the sum.")
                     * feat.distance;
         }
-        let stops = three(
-            p,
+        let stops = p.colors(
             ["color_low", "color_middle", "color_high"],
             [[0.01, 0.005, 0.04], [0.25, 0.10, 0.55], [0.85, 0.95, 1.0]],
+            RAMP_DOCS,
         );
         let ch = [f[0].distance, f[1].distance, f[2].distance, f[3].distance];
-        Shaded { color: view.light(t, &Surface::matte(ramp(sum, stops), ch), false), channels: ch }
+        Shaded::lit(view, t, &Surface::matte(ramp(sum, stops), ch), false)
     }
 }

@@ -47,6 +47,6 @@ impl Shader for Stone {
             shininess: R::splat(12.0),
             channels: [f1.value, f2.value, height.value, R::zero()],
         };
-        Shaded { color: view.light(t, &surface, true), channels: surface.channels }
+        Shaded::lit(view, t, &surface, true)
     }
 }

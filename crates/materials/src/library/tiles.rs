@@ -1,6 +1,6 @@
 //! (e) Tile colouring with random cellnoise.
 
-use worley_shade::{Real, Vec3};
+use worley_shade::Real;
 
 use crate::cells::Cells;
 use crate::color::pick;
@@ -31,15 +31,12 @@ impl Shader for Tiles {
         let grout = p.color("color_mortar", [0.55, 0.52, 0.46], "Colour of the mortar.");
         let names = ["color_1", "color_2", "color_3", "color_4"];
         let defaults = [[0.60, 0.05, 0.02], [0.02, 0.12, 0.45], [0.85, 0.55, 0.05], [0.04, 0.30, 0.12]];
-        let palette: [Vec3<R>; 4] = worley_shade::array(
-            #[inline(always)]
-            |i| p.color(names[i], defaults[i], "One colour of the palette tiles are picked from."),
-        );
+        let palette = p.colors(names, defaults, ["One colour of the palette tiles are picked from."; 4]);
         let cn = f[0].cellnoise();
         let tile = pick(cn.0[0], palette) * (R::one() + vary * (cn.0[1] - 0.5));
         let mortar = (f2 - f1).smoothstep(width, width + 0.03);
         let albedo = grout.mix(tile, mortar);
         let channels = [f1, f2, cn.0[0], R::zero()];
-        Shaded { color: view.light(t, &Surface::matte(albedo, channels), false), channels }
+        Shaded::lit(view, t, &Surface::matte(albedo, channels), false)
     }
 }

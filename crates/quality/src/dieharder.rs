@@ -5,7 +5,7 @@ use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 
 use crate::hashes::CellHash;
-use crate::streams::Stream;
+use crate::streams::{Bits, Stream};
 
 /// One dieharder verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -49,8 +49,9 @@ pub enum Tests<'a> {
     All,
 }
 
-/// Runs `tests` on `stream` under `hash`, feeding words until dieharder has what it needs.
-pub fn run(hash: CellHash, stream: Stream, tests: Tests<'_>) -> std::io::Result<Vec<Outcome>> {
+/// Runs `tests` on `stream` under `hash` (its words' `bits`), feeding words until dieharder
+/// has what it needs.
+pub fn run(hash: CellHash, stream: Stream, bits: Bits, tests: Tests<'_>) -> std::io::Result<Vec<Outcome>> {
     let runs: Vec<Vec<String>> = match tests {
         Tests::Some(numbers) => numbers.iter().map(|n| vec!["-d".into(), n.to_string()]).collect(),
         Tests::All => vec![vec!["-a".into()]],
@@ -68,7 +69,7 @@ pub fn run(hash: CellHash, stream: Stream, tests: Tests<'_>) -> std::io::Result<
         // Feed from another thread until dieharder stops reading.
         let feeder = std::thread::spawn(move || {
             let mut from = 0u32;
-            while stream.write(hash, from, 1 << 20, &mut stdin).is_ok() {
+            while stream.write(hash, (from, 1 << 20), bits, &mut stdin).is_ok() {
                 from = from.wrapping_add(1 << 20);
             }
         });

@@ -1,9 +1,9 @@
 //! Isotropy: does the texture look the same in every direction? Two measurements, each with
 //! one number that is 0 (or 1) for an isotropic process:
 //!
-//! - the power spectrum of F1 images, averaged over rings of equal frequency (the radial
-//!   spectrum) and over directions in the band of the cell frequency (the angular spectrum,
-//!   whose coefficient of variation is the *spectral anisotropy*);
+//! - the power spectrum of F1 images (Hann-windowed), averaged over rings of equal frequency
+//!   (the radial spectrum) and over directions in the band of the cell frequency (the angular
+//!   spectrum, whose coefficient of variation is the *spectral anisotropy*);
 //! - the directions of cell borders: at points within a thin band of a border (F2 - F1 small),
 //!   the gradient of F2 - F1 is normal to it; the *axis excess* is the share of normals within
 //!   7.5 degrees of the lattice axes divided by the share an isotropic process gives (1/6).
@@ -45,13 +45,19 @@ pub fn spectrum(process: Process, n: usize, cells: f64, images: usize) -> anyhow
                 })
                 .collect();
             let mean = image.iter().sum::<f64>() / image.len() as f64;
-            image.iter_mut().for_each(|v| *v -= mean);
+            // A Hann window: without it the image's edges, which the transform sees as jumps
+            // of a periodic image, put power along both frequency axes for any process.
+            let hann =
+                |i: usize| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * (i as f64 + 0.5) / n as f64).cos();
+            for (j, v) in image.iter_mut().enumerate() {
+                *v = (*v - mean) * hann(j % n) * hann(j / n);
+            }
             power_2d(&image, n)
         })
         .collect();
     let half = n / 2;
     let mut rings = vec![(0.0, 0usize); half + 1];
-    let mut angles = vec![0.0; ANGLE_BINS];
+    let mut angles = vec![(0.0, 0usize); ANGLE_BINS];
     for power in &powers {
         for (j, p) in power.iter().enumerate() {
             let wrap = |k: usize| if k > half { k as f64 - n as f64 } else { k as f64 };
@@ -67,12 +73,15 @@ pub fn spectrum(process: Process, n: usize, cells: f64, images: usize) -> anyhow
             if (0.5..=2.0).contains(&f) {
                 let theta = ky.atan2(kx).rem_euclid(std::f64::consts::PI);
                 let bin = ((theta / std::f64::consts::PI * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1);
-                angles[bin] += p;
+                angles[bin].0 += p;
+                angles[bin].1 += 1;
             }
         }
     }
-    let mean_angle = angles.iter().sum::<f64>() / ANGLE_BINS as f64;
-    let angular: Vec<f64> = angles.iter().map(|a| a / mean_angle).collect();
+    // Mean power per frequency in each direction: bins hold different numbers of frequencies.
+    let per_bin: Vec<f64> = angles.iter().map(|(p, c)| p / (*c).max(1) as f64).collect();
+    let mean_angle = per_bin.iter().sum::<f64>() / ANGLE_BINS as f64;
+    let angular: Vec<f64> = per_bin.iter().map(|a| a / mean_angle).collect();
     let band: Vec<f64> = rings
         .iter()
         .enumerate()

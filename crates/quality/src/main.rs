@@ -20,7 +20,7 @@ use worley_quality::isotropy::{ANGLE_BINS, borders, spectrum};
 use worley_quality::plot::{Axes, Series, SeriesLabelPosition, bias_maps, lines};
 use worley_quality::process::Process;
 use worley_quality::speed;
-use worley_quality::streams::{Stream, chi_square, chi_square_quantile};
+use worley_quality::streams::{Bits, Stream, chi_square, chi_square_quantile};
 
 /// The dieharder tests run on every hash and stream: fast ones that cover birthday spacings,
 /// ranks, bit streams, overlapping permutations, runs, the STS tests and the DAB tests.
@@ -149,23 +149,27 @@ fn dieharder_tables(out: &Path, tests: Tests<'_>) -> anyhow::Result<()> {
          0.995: expected about once in a hundred), F = failed (p below 1e-6 or above 1 - 1e-6).\n\n",
     );
     writeln!(md, "| hash | stream | passed | weak | failed | failed tests |\n|---|---|---|---|---|---|")?;
-    for hash in CellHash::ALL {
+    // pcg3d's top 24 bits, the part the lattice uses; then every hash's whole words.
+    let runs =
+        [(CellHash::Pcg3d, Bits::Top24)].into_iter().chain(CellHash::ALL.iter().map(|&h| (h, Bits::Whole)));
+    for (hash, bits) in runs {
         for stream in Stream::ALL {
-            let outcomes = dieharder::run(hash, stream, tests)?;
+            let outcomes = dieharder::run(hash, stream, bits, tests)?;
             let count = |v: Verdict| outcomes.iter().filter(|o| o.verdict == v).count();
             let failed: Vec<&str> =
                 outcomes.iter().filter(|o| o.verdict == Verdict::Failed).map(|o| o.test.as_str()).collect();
-            writeln!(
-                md,
-                "| {} | {} | {} | {} | {} | {} |",
-                hash.name(),
-                stream.name(),
-                count(Verdict::Passed),
-                count(Verdict::Weak),
-                count(Verdict::Failed),
-                if failed.is_empty() { "-".into() } else { failed.join(", ") }
-            )?;
-            eprintln!("  {} {}: {} results", hash.name(), stream.name(), outcomes.len());
+            let name = match bits {
+                Bits::Whole => hash.name().to_string(),
+                Bits::Top24 => format!("{} (top 24 bits)", hash.name()),
+            };
+            let list = match failed.len() {
+                0 => "-".to_string(),
+                n if n == outcomes.len() => "all".to_string(),
+                _ => failed.join(", "),
+            };
+            let (p, w, f) = (count(Verdict::Passed), count(Verdict::Weak), count(Verdict::Failed));
+            writeln!(md, "| {name} | {} | {p} | {w} | {f} | {list} |", stream.name())?;
+            eprintln!("  {name} {}: {} results", stream.name(), outcomes.len());
         }
     }
     match tests {

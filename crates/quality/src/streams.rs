@@ -46,17 +46,22 @@ impl Stream {
         }
     }
 
-    /// Writes words `from..from + n` as little-endian bytes to `out`.
+    /// Writes words `from..from + n` to `out` as little-endian bytes, every bit of each or only
+    /// its top 24 (three bytes a word).
     pub fn write(
         self,
         hash: CellHash,
-        from: u32,
-        n: u32,
+        (from, n): (u32, u32),
+        bits: Bits,
         out: &mut impl std::io::Write,
     ) -> std::io::Result<()> {
         let mut buf = Vec::with_capacity(1 << 16);
         for i in 0..n {
-            buf.extend_from_slice(&self.word(hash, from.wrapping_add(i)).to_le_bytes());
+            let bytes = self.word(hash, from.wrapping_add(i)).to_le_bytes();
+            buf.extend_from_slice(match bits {
+                Bits::Whole => &bytes,
+                Bits::Top24 => &bytes[1..],
+            });
             if buf.len() >= 1 << 16 {
                 out.write_all(&buf)?;
                 buf.clear();
@@ -64,6 +69,15 @@ impl Stream {
         }
         out.write_all(&buf)
     }
+}
+
+/// Which bits of each word a stream carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bits {
+    /// All 32.
+    Whole,
+    /// The top 24: what the lattice makes a coordinate in `[0, 1)` of.
+    Top24,
 }
 
 /// Pearson's chi-square statistic of the top `bits` bits of `n` stream words against the

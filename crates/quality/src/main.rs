@@ -1,7 +1,7 @@
 //! `worley-quality [OUT] [--quick] [--dieharder | --dieharder-all]`: regenerates every table
 //! and plot of the noise-quality study into `OUT` (default `docs/quality`): `README.md` and its
 //! PNGs, and with `--dieharder` also `dieharder.md` (slow: each hash and stream through 14
-//! dieharder tests, about 25 minutes here; `--dieharder-all` runs the whole battery, hours).
+//! dieharder tests, about half an hour here; `--dieharder-all` runs the whole battery, hours).
 //! `--quick` takes fewer samples, for a look in seconds.
 
 use std::fmt::Write as _;
@@ -169,7 +169,7 @@ fn dieharder_tables(out: &Path, tests: Tests<'_>) -> anyhow::Result<()> {
             };
             let (p, w, f) = (count(Verdict::Passed), count(Verdict::Weak), count(Verdict::Failed));
             writeln!(md, "| {name} | {} | {p} | {w} | {f} | {list} |", stream.name())?;
-            eprintln!("  {name} {}: {} results", stream.name(), outcomes.len());
+            eprintln!("  {name} {}: {p} passed, {w} weak, {f} failed", stream.name());
         }
     }
     match tests {

@@ -138,7 +138,7 @@ impl Viewer {
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let mut chosen = self.material.name();
             egui::ComboBox::from_label("material").selected_text(chosen).show_ui(ui, |ui| {
                 for m in worley_materials::all() {

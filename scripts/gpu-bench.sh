@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Runs the backend benchmark (crates/gpu/examples/bench.rs: CPU scalar, CPU lanes, eval, GPU) on
-# a Linux machine with a real NVIDIA GPU, from a binary built on another machine.
+# Runs the backend benchmark (crates/gpu/examples/bench.rs: CPU scalar, CPU lanes, eval, GPU) and
+# the materials' frame rates (`worley bench`: the paper's 512x512 gallery, GPU time where the
+# adapter has timestamps) on a Linux machine with a real NVIDIA GPU, from binaries built on
+# another machine.
 #
 #   scripts/gpu-bench.sh build            # on the build machine: a release binary and the Vulkan
 #                                         # loader's .deb, both into .gpu-bench/
@@ -13,8 +15,9 @@ dir=.gpu-bench
 case "${1:-}" in
   build)
     cargo build --release -p worley-gpu --example bench
+    cargo build --release -p worley-cli
     mkdir -p "$dir"
-    cp target/release/examples/bench "$dir/"
+    cp target/release/examples/bench target/release/worley "$dir/"
     # The Vulkan loader, libvulkan.so.1: GPU machines often have the driver but not the loader.
     (cd "$dir" && rm -f libvulkan1_*.deb && apt-get download libvulkan1)
     echo "built $dir/: copy it and scripts/ to the GPU machine, then run: scripts/gpu-bench.sh run"
@@ -38,6 +41,8 @@ case "${1:-}" in
     fi
     [ $# -gt 0 ] || set -- 512 2048 4096
     "$dir/bench" "$@"
+    echo
+    "$dir/worley" bench --size 512 --frames 200
     ;;
   *)
     echo "usage: $0 build | run [SIZES...]" >&2

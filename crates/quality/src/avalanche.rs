@@ -75,9 +75,9 @@ impl Avalanche {
     }
 
     /// The largest absolute bias a perfect hash would show by chance about once in a thousand
-    /// matrices of this many trials (a normal bound over the 3072 cells: 5.1 standard errors).
+    /// matrices of `trials` trials (a normal bound over the 3072 cells: 5.1 standard errors).
     #[must_use]
-    pub fn chance(&self) -> f64 {
-        5.1 * 0.5 / f64::from(self.trials).sqrt()
+    pub fn chance(trials: u32) -> f64 {
+        5.1 * 0.5 / f64::from(trials).sqrt()
     }
 }

@@ -8,10 +8,7 @@
 //! `E[F_k] = Γ(k + 1/2) / (Γ(k) √(λπ))` and `E[F_k²] = k / (λπ)`: `E[F1] = 1 / (2√λ)`,
 //! `E[F2] = 3 / (4√λ)`, `Var F1 = (4 - π) / (4πλ)`, `Var F2 = (32 - 9π) / (16πλ)`.
 
-use rayon::prelude::*;
-use worley_cellular::oracle::Rng;
-
-use crate::process::{Process, Sampler};
+use crate::process::{Process, Sampler, at_random_points};
 
 /// Means and variances of F1 and F2, with the standard errors of the means.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -102,17 +99,5 @@ fn feature(x: i64, y: i64, jitter: f64, seed: u64) -> (f64, f64) {
 
 /// `f` at `n` random points of `[0, 4000)^2`, on all cores.
 fn random_points(n: usize, seed: u64, f: impl Fn(f64, f64) -> [f64; 2] + Sync) -> Vec<[f64; 2]> {
-    let chunks = 64;
-    (0..chunks)
-        .into_par_iter()
-        .flat_map_iter(|c| {
-            let mut rng = Rng(seed.wrapping_mul(1000).wrapping_add(c as u64));
-            let f = &f;
-            (0..n / chunks).map(move |_| {
-                let x = f64::from(rng.unit()) * 4000.0;
-                let y = f64::from(rng.unit()) * 4000.0;
-                f(x, y)
-            })
-        })
-        .collect()
+    at_random_points(n, seed.wrapping_mul(1000), 4000.0, f)
 }

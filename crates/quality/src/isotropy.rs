@@ -9,10 +9,9 @@
 //!   7.5 degrees of the lattice axes divided by the share an isotropic process gives (1/6).
 
 use rayon::prelude::*;
-use worley_cellular::oracle::Rng;
 
 use crate::fft::power_2d;
-use crate::process::{Process, Sampler};
+use crate::process::{Process, Sampler, at_random_points};
 
 /// Bins of direction over 0 to 180 degrees.
 pub const ANGLE_BINS: usize = 36;
@@ -71,8 +70,7 @@ pub fn spectrum(process: Process, n: usize, cells: f64, images: usize) -> anyhow
             rings[ring].1 += 1;
             let f = k / cells;
             if (0.5..=2.0).contains(&f) {
-                let theta = ky.atan2(kx).rem_euclid(std::f64::consts::PI);
-                let bin = ((theta / std::f64::consts::PI * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1);
+                let bin = direction_bin(ky.atan2(kx));
                 angles[bin].0 += p;
                 angles[bin].1 += 1;
             }
@@ -112,30 +110,16 @@ pub struct Borders {
 /// Border directions from `samples` random points within `band` (in cells) of a border.
 pub fn borders(process: Process, samples: usize, band: f32) -> anyhow::Result<Borders> {
     let sampler = Sampler::new(process, 9)?;
-    let chunks = 64;
-    let counts: Vec<Vec<usize>> = (0..chunks)
-        .into_par_iter()
-        .map(|c| {
-            let mut rng = Rng(0x5eed + c as u64);
-            let mut bins = vec![0usize; ANGLE_BINS];
-            for _ in 0..samples / chunks {
-                let (x, y) = (f64::from(rng.unit()) * 1000.0, f64::from(rng.unit()) * 1000.0);
-                let s = sampler.nearest(x, y);
-                if s.distance[1] - s.distance[0] >= band {
-                    continue;
-                }
-                let (gx, gy) = (s.gradient[1][0] - s.gradient[0][0], s.gradient[1][1] - s.gradient[0][1]);
-                let theta = f64::from(gy).atan2(f64::from(gx)).rem_euclid(std::f64::consts::PI);
-                bins[((theta / std::f64::consts::PI * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1)] += 1;
-            }
-            bins
+    let directions = at_random_points(samples, 0x5eed, 1000.0, |x, y| {
+        let s = sampler.nearest(x, y);
+        (s.distance[1] - s.distance[0] < band).then(|| {
+            let (gx, gy) = (s.gradient[1][0] - s.gradient[0][0], s.gradient[1][1] - s.gradient[0][1]);
+            direction_bin(f64::from(gy).atan2(f64::from(gx)))
         })
-        .collect();
+    });
     let mut bins = vec![0usize; ANGLE_BINS];
-    for c in &counts {
-        for (b, v) in bins.iter_mut().zip(c) {
-            *b += v;
-        }
+    for bin in directions.into_iter().flatten() {
+        bins[bin] += 1;
     }
     let points: usize = bins.iter().sum();
     let share = points as f64 / ANGLE_BINS as f64;
@@ -155,6 +139,12 @@ pub fn borders(process: Process, samples: usize, band: f32) -> anyhow::Result<Bo
     };
     let axis: f64 = bins.iter().enumerate().map(|(i, &b)| b as f64 * near_axis(i)).sum();
     Ok(Borders { histogram, axis_excess: axis / points.max(1) as f64 * 6.0, points })
+}
+
+/// The direction bin of angle `theta` (radians), directions taken modulo 180 degrees.
+fn direction_bin(theta: f64) -> usize {
+    let theta = theta.rem_euclid(std::f64::consts::PI);
+    ((theta / std::f64::consts::PI * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1)
 }
 
 fn coefficient_of_variation(v: &[f64]) -> f64 {

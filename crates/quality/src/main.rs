@@ -102,7 +102,7 @@ fn hashes(md: &mut String, out: &Path, sizes: &Sizes) -> anyhow::Result<()> {
         sizes.words,
         chi_square_quantile(255, 4.0),
         sizes.trials,
-        5.1 * 0.5 / f64::from(sizes.trials).sqrt(),
+        Avalanche::chance(sizes.trials),
         gpu.as_ref().map_or(String::new(), |g| format!("; GPU: {}", g.adapter().name)),
     )?;
     writeln!(

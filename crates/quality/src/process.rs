@@ -1,6 +1,8 @@
 //! The point processes compared: the jittered grid of `worley-cellular` (one point per cell) at
 //! a given jitter, and Worley's Poisson process, both sampled for F1, F2 and their gradients.
 
+use rayon::prelude::*;
+use worley_cellular::oracle::Rng;
 use worley_cellular::{Cellular, Noise, Poisson};
 
 /// A point process, as the study names it.
@@ -74,4 +76,22 @@ impl Sampler {
             }
         }
     }
+}
+
+/// `f` at `n` random points of `[0, side)^2`, on all cores: 64 chunks of points, chunk `c` drawn
+/// by `Rng(base + c)`, results in order.
+pub fn at_random_points<T: Send>(n: usize, base: u64, side: f64, f: impl Fn(f64, f64) -> T + Sync) -> Vec<T> {
+    let chunks = 64;
+    (0..chunks)
+        .into_par_iter()
+        .flat_map_iter(|c| {
+            let mut rng = Rng(base.wrapping_add(c as u64));
+            let f = &f;
+            (0..n / chunks).map(move |_| {
+                let x = f64::from(rng.unit()) * side;
+                let y = f64::from(rng.unit()) * side;
+                f(x, y)
+            })
+        })
+        .collect()
 }

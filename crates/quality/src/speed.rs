@@ -104,9 +104,10 @@ pub fn measure(hash: CellHash, n: u32, gpu: Option<&Gpu>, side: u32) -> anyhow::
         });
     let gpu = match gpu {
         Some(g) => {
-            let kernel = g.kernel(&program(hash)?, "p", 2)?;
+            let program = program(hash)?;
+            let kernel = g.kernel(&program, "p", 2)?;
             let grid = Grid::image(side, side, [0.0, 0.0], 1.0);
-            let values = UniformValues::defaults(&program(hash)?);
+            let values = UniformValues::defaults(&program);
             kernel.render(&grid, &values)?; // compile and warm up
             let runs: Vec<f64> = (0..3)
                 .map(|_| kernel.render(&grid, &values).map(|r| r.samples_per_second(grid.len())))

@@ -156,14 +156,7 @@ impl Canvas {
             [w, h, shader.words_per_sample, srgb].iter().flat_map(|v| v.to_le_bytes()).collect();
         queue.write_buffer(&self.blit_params, 0, &blit);
 
-        let program = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("canvas program"),
-            layout: &kernel.pipeline().get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.params.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: self.output.as_entire_binding() },
-            ],
-        });
+        let program = kernel.bind_group(&self.params, &self.output);
         let copy = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("canvas blit"),
             layout: &self.blit.get_bind_group_layout(0),

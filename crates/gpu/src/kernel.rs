@@ -74,6 +74,18 @@ impl Kernel {
         &self.pipeline
     }
 
+    /// The pipeline's bindings: the parameter block and the output words.
+    pub(crate) fn bind_group(&self, params: &wgpu::Buffer, output: &wgpu::Buffer) -> wgpu::BindGroup {
+        self.gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("worley program"),
+            layout: &self.pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: params.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: output.as_entire_binding() },
+            ],
+        })
+    }
+
     /// Most samples one dispatch may write, from the device's buffer limits.
     #[must_use]
     pub fn max_tile_samples(&self) -> usize {
@@ -128,15 +140,7 @@ impl Kernel {
             u64::from(self.shader.params_size),
             wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         );
-        let layout = self.pipeline.get_bind_group_layout(0);
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("worley program"),
-            layout: &layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: params.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: out.as_entire_binding() },
-            ],
-        });
+        let bind = self.bind_group(&params, &out);
         let timer = self.gpu.adapter().timestamps.then(|| Timer::new(device));
         let mut gpu_seconds = timer.as_ref().map(|_| 0.0);
         let mut tiles = 0;

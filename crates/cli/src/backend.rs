@@ -6,7 +6,7 @@ use worley_gpu::Gpu;
 use worley_materials::{Image, Material, view_grid};
 use worley_shade::{Isa, UniformValues};
 
-use worley_cli::args::Backend;
+use crate::args::Backend;
 
 /// A chosen backend.
 pub enum Renderer {

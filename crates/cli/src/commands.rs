@@ -11,9 +11,8 @@ use worley_materials::{Material, Preset, all, describe, evaluate, get, set, view
 use worley_shade::{UniformValues, export, wgsl};
 
 use worley_cli::args::{Backend, Cli, Command, Lang, Look, Preview};
+use worley_cli::backend::Renderer;
 use worley_cli::output::{self, Still, atomic};
-
-use crate::backend::Renderer;
 
 /// Runs the command `cli` names.
 pub fn run(cli: Cli) -> Result<()> {

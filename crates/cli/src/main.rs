@@ -9,7 +9,6 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-mod backend;
 mod commands;
 
 use worley_cli::args;

@@ -9,9 +9,10 @@
 use std::collections::HashMap;
 
 use eframe::{egui, egui_wgpu};
+use worley_cli::backend::Renderer;
 use worley_gpu::{Canvas, Encoding, Gpu, Kernel, wgpu};
 use worley_materials::{Image, Material, view_grid};
-use worley_shade::{Isa, UniformValues};
+use worley_shade::UniformValues;
 
 /// The backend that draws, with what it drew last.
 pub struct Display {
@@ -39,19 +40,20 @@ impl Display {
         Display { backend: Backend::Cpu { why: why.into(), texture: None }, drawn: None }
     }
 
+    /// The CLI's renderer for the same backend (for offscreen renders and its description).
+    fn renderer(&self) -> Renderer {
+        match &self.backend {
+            Backend::Gpu(g) => Renderer::Gpu(Box::new(g.kernels.gpu.clone())),
+            Backend::Cpu { .. } => Renderer::Cpu,
+        }
+    }
+
     /// What draws, in words (shown on screen).
     #[must_use]
     pub fn describe(&self) -> String {
         match &self.backend {
-            Backend::Gpu(g) => {
-                let a = g.kernels.gpu.adapter();
-                format!("GPU: {} ({})", a.name, a.backend)
-            }
-            Backend::Cpu { why, .. } => format!(
-                "CPU: {} lanes on {} threads ({why})",
-                Isa::active().name(),
-                rayon::current_num_threads()
-            ),
+            Backend::Gpu(_) => self.renderer().describe(),
+            Backend::Cpu { why, .. } => format!("{} ({why})", self.renderer().describe()),
         }
     }
 
@@ -139,20 +141,13 @@ impl Display {
 
     /// `material` rendered offscreen at `width` x `height`, on the same backend.
     pub fn render(
-        &mut self,
+        &self,
         material: &'static dyn Material,
         values: &UniformValues,
         width: u32,
         height: u32,
     ) -> anyhow::Result<Image> {
-        worley_materials::check_size(width, height)?;
-        match &mut self.backend {
-            Backend::Gpu(g) => {
-                let out = g.kernels.get(material)?.render(&view_grid(width, height), values)?;
-                Ok(Image::from_words(width, height, material.channels(), &out.words))
-            }
-            Backend::Cpu { .. } => Ok(material.render(values, width, height)?),
-        }
+        self.renderer().render(material, values, width, height)
     }
 }
 

@@ -111,7 +111,8 @@ impl Display {
                 *id
             }
             Backend::Cpu { texture, .. } => {
-                if stale || texture.is_none() {
+                // No texture yet means nothing was drawn, so `stale` holds.
+                if stale {
                     let image = color_image(&material.render(values, size[0], size[1])?);
                     match texture {
                         Some(t) => t.set(image, egui::TextureOptions::NEAREST),

@@ -11,6 +11,9 @@
 //! - `worley_1_thread`, `worley_all_cores`: [`Noise::render`] with the paper's `3^d` search,
 //!   inside a one-thread rayon pool, or on rayon's global pool (every core);
 //! - `worley_exact_1_thread`, `worley_exact_all_cores`: the same with [`Search::Exact`];
+//! - `worley_per_point_1_thread`: the `3^d` render of as many samples at twice the spacing,
+//!   where the renderer's per-cell tables do not apply and every sample hashes its own cells
+//!   (the per-point path, what a shader does);
 //! - `simdnoise`: one `generate()` call for the whole block (it has no threads of its own);
 //! - `noise_rs`, `fastnoise_lite`: one call per sample, on one thread;
 //! - `noise_rs_all_cores`, `fastnoise_lite_all_cores`: the same, rows split with rayon.
@@ -192,6 +195,13 @@ fn bench_ours(g: &mut BenchmarkGroup<'_, WallTime>, one: &ThreadPool, w: Workloa
             b.iter(|| black_box(cell.render(black_box(&region)).expect("render")))
         });
     }
+    // The same number of samples twice as far apart: above 1/16 cell the renderer takes the
+    // per-point path (every sample hashes its own cells, as a shader does).
+    let sparse = Region { spacing: 2.0 * SPACING, ..region };
+    let cell = ours(w, Search::Paper);
+    g.bench_function("worley_per_point_1_thread", |b| {
+        b.iter(|| one.install(|| black_box(cell.render(black_box(&sparse)).expect("render"))))
+    });
 }
 
 fn bench_peers(g: &mut BenchmarkGroup<'_, WallTime>, w: Workload) {

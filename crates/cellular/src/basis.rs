@@ -102,14 +102,22 @@ impl<R: Real, const D: usize> Feature<R, D> {
     }
 }
 
-/// A candidate feature point as it travels through the network: its key, and its cell's
-/// offset from the sample's cell packed 4 bits per axis (biased by 8). The payload of the `k`
-/// winners is rebuilt from the offset afterwards, which costs less than carrying it through
-/// every comparator.
+/// A candidate feature point as it travels through the network: its key and one word of
+/// payload. The per-point search packs the cell's offset from the sample's cell in it, 4 bits
+/// per axis (biased by 8), and rebuilds the `k` winners from it afterwards, which costs less
+/// than carrying them through every comparator; the region renderer carries the cell's id.
 #[derive(Clone, Copy, Debug)]
 pub struct Candidate<R: Real> {
-    key: R,
-    tag: R::U,
+    pub(crate) key: R,
+    pub(crate) tag: R::U,
+}
+
+impl<R: Real> Candidate<R> {
+    /// A candidate with sort key `key` and payload `tag`.
+    #[inline(always)]
+    pub(crate) fn new(key: R, tag: R::U) -> Self {
+        Candidate { key, tag }
+    }
 }
 
 impl<R: Real> Keyed<R> for Candidate<R> {
@@ -140,21 +148,17 @@ fn pack<const D: usize>(offset: [i32; D]) -> u32 {
     t
 }
 
-/// The feature point of the cell at offset `o` (also given as floats, `of`) from the sample's
-/// cell: the one definition both the candidates and the winners are computed by.
+/// The feature point of the cell with coordinates `c` (not yet wrapped): the cell's
+/// coordinates (wrapped into `[0, period)` on a periodic lattice), the point's offset from the
+/// cell's centre (already scaled by the jitter) and the cell's id. The one definition of where
+/// feature points are, for the per-point search and the region renderer's tables alike.
 #[inline(always)]
-fn feature<R: Real, const D: usize>(
+pub(crate) fn cell_point<R: Real, const D: usize>(
     plan: &Plan,
     lat: &Lattice<R, D>,
-    cell: Tuple<R::U, D>,
-    local: Tuple<R, D>,
-    o: Tuple<R::U, D>,
-    of: Tuple<R, D>,
-) -> (R, Feature<R, D>) {
-    let mut c: Tuple<R::U, D> = Tuple::from_fn(
-        #[inline(always)]
-        |i| cell.0[i] + o.0[i],
-    );
+    c: Tuple<R::U, D>,
+) -> (Tuple<R::U, D>, Tuple<R, D>, R::U) {
+    let mut c = c;
     if plan.periodic {
         // Wrap into [0, period): exact in f32 for |cell| < 2^24.
         c = Tuple::from_fn(
@@ -177,12 +181,71 @@ fn feature<R: Real, const D: usize>(
     if let Some(m) = lat.motion {
         still = m.offset(id, still);
     }
-    let delta: Tuple<R, D> = Tuple::from_fn(
-        #[inline(always)]
-        |i| (lat.jitter * still.0[i] + (of.0[i] + 0.5)) - local.0[i],
-    );
+    (
+        c,
+        still.map(
+            #[inline(always)]
+            |s| lat.jitter * s,
+        ),
+        id,
+    )
+}
+
+/// The feature point of the cell at offset `o` (also given as floats, `of`) from the sample's
+/// cell, with its key: the one definition both the candidates and the winners are computed by.
+#[inline(always)]
+fn feature<R: Real, const D: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    cell: Tuple<R::U, D>,
+    local: Tuple<R, D>,
+    o: Tuple<R::U, D>,
+    of: Tuple<R, D>,
+) -> (R, Feature<R, D>) {
+    let (c, delta, id) = placed(plan, lat, cell, local, o, of);
     let key = plan.metric.key(delta);
     (key, Feature { distance: plan.metric.distance(key), delta, cell: c, id })
+}
+
+/// The cell, delta (feature point minus sample) and id of the feature point of the cell at
+/// offset `o` (also given as floats, `of`) from the sample's cell.
+#[inline(always)]
+fn placed<R: Real, const D: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    cell: Tuple<R::U, D>,
+    local: Tuple<R, D>,
+    o: Tuple<R::U, D>,
+    of: Tuple<R, D>,
+) -> (Tuple<R::U, D>, Tuple<R, D>, R::U) {
+    let (c, jittered, id) = cell_point(
+        plan,
+        lat,
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| cell.0[i] + o.0[i],
+        ),
+    );
+    let delta: Tuple<R, D> = Tuple::from_fn(
+        #[inline(always)]
+        |i| (jittered.0[i] + (of.0[i] + 0.5)) - local.0[i],
+    );
+    (c, delta, id)
+}
+
+/// The constant `offset` as the offset tuples [`feature`] takes: integers and floats.
+#[inline(always)]
+fn offset_tuples<R: Real, const D: usize>(offset: [i32; D]) -> (Tuple<R::U, D>, Tuple<R, D>) {
+    (
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| R::U::splat(offset[i] as u32),
+        ),
+        Tuple::from_fn(
+            #[inline(always)]
+            |i| R::splat(offset[i] as f32),
+        ),
+    )
 }
 
 /// The candidate in the cell at the constant `offset`.
@@ -194,14 +257,7 @@ fn candidate<R: Real, const D: usize>(
     local: Tuple<R, D>,
     offset: [i32; D],
 ) -> Candidate<R> {
-    let o = Tuple::from_fn(
-        #[inline(always)]
-        |i| R::U::splat(offset[i] as u32),
-    );
-    let of = Tuple::from_fn(
-        #[inline(always)]
-        |i| R::splat(offset[i] as f32),
-    );
+    let (o, of) = offset_tuples(offset);
     Candidate { key: feature(plan, lat, cell, local, o, of).0, tag: R::U::splat(pack(offset)) }
 }
 
@@ -236,8 +292,7 @@ pub fn feature_at<R: Real, const D: usize>(
     local: Tuple<R, D>,
     offset: [i32; D],
 ) -> (R, Feature<R, D>) {
-    let o = Tuple::from_fn(|i| R::U::splat(offset[i] as u32));
-    let of = Tuple::from_fn(|i| R::splat(offset[i] as f32));
+    let (o, of) = offset_tuples(offset);
     feature(plan, lat, cell, local, o, of)
 }
 
@@ -295,39 +350,71 @@ pub fn nearest<R: Real, const D: usize, const N: usize, const K: usize>(
         #[inline(always)]
         |n| block_offset::<D>(n, r0),
     );
+    // Every delta first, then every key, so the metric is chosen once, not per cell.
+    let deltas: [Tuple<R, D>; N] = array(
+        #[inline(always)]
+        |n| {
+            let (o, of) = offset_tuples(offsets[n]);
+            placed(plan, lat, cell, local, o, of).1
+        },
+    );
+    let keys = plan.metric.keys(&deltas);
     let cands: Tuple<Candidate<R>, N> = Tuple::from_fn(
         #[inline(always)]
-        |n| candidate(plan, lat, cell, local, offsets[n]),
+        |n| Candidate { key: keys[n], tag: R::U::splat(pack(offsets[n])) },
     );
-    let sorted = Selection::<N, K>::NETWORK.apply(cands);
-    let mut best: [Candidate<R>; K] = array(
+    let best = select::<R, D, N, K>(
+        plan,
+        lat.jitter,
+        local,
+        cands,
         #[inline(always)]
-        |k| sorted.0[k],
+        |o| candidate(plan, lat, cell, local, o),
     );
-    if plan.exact_radius > plan.base_radius {
-        let bound = outside_key(plan.metric, lat.jitter, local, plan.base_radius as f32);
-        let unsure = best[K - 1].key.gt(bound);
-        best = R::lazy_select(
-            unsure,
-            #[inline(always)]
-            || {
-                let mut wide = best;
-                for o in plan.ring_offsets::<D>() {
-                    wide = insert(wide, candidate(plan, lat, cell, local, o));
-                }
-                wide
-            },
-            best,
-        );
-    }
     array(
         #[inline(always)]
         |k| winner(plan, lat, cell, local, best[k]),
     )
 }
 
+/// The `K` best of the base block's candidates `cands` (in block order) for the sample at
+/// `local`: the selection network, and with an exact plan the wider search where the result is
+/// not provably final, taking the ring's candidates from `ring`. The one search that the
+/// per-point path and the region renderer share, so both break ties alike.
+#[inline(always)]
+pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
+    plan: &Plan,
+    jitter: R,
+    local: Tuple<R, D>,
+    cands: Tuple<Candidate<R>, N>,
+    ring: impl Fn([i32; D]) -> Candidate<R>,
+) -> [Candidate<R>; K] {
+    let sorted = Selection::<N, K>::NETWORK.apply(cands);
+    let best: [Candidate<R>; K] = array(
+        #[inline(always)]
+        |k| sorted.0[k],
+    );
+    if plan.exact_radius <= plan.base_radius {
+        return best;
+    }
+    let bound = outside_key(plan.metric, jitter, local, plan.base_radius as f32);
+    let unsure = best[K - 1].key.gt(bound);
+    R::lazy_select(
+        unsure,
+        #[inline(always)]
+        || {
+            let mut wide = best;
+            for o in plan.ring_offsets::<D>() {
+                wide = insert(wide, ring(o));
+            }
+            wide
+        },
+        best,
+    )
+}
+
 /// The radius `r` of a block of `n = (2r+1)^d` cells, as a constant.
-const fn block_radius(d: usize, n: usize) -> i32 {
+pub(crate) const fn block_radius(d: usize, n: usize) -> i32 {
     let mut w: usize = 1;
     while w.pow(d as u32) < n {
         w += 2;

@@ -49,22 +49,27 @@
 //! ## Speed
 //!
 //! `cargo bench -p worley-cellular --bench peers` runs ours and the peers side by side (see
-//! the bench's docs for what each line does). Measured on the 2-core AVX-512 development
-//! machine, ns per sample (lower is better; runs vary by about 20%):
+//! the bench's docs for what each line does). [`Noise::render`] hashes each cell once per row
+//! of the region and reads the chunks' candidates from that table (the crate's `region`
+//! module), with the per-point path's bits; the per-point column is the same render at twice
+//! the spacing, where every sample hashes its own cells as a shader does. Measured on the 2-core
+//! AVX-512 development machine in one run, ns per sample (lower is better; runs vary by about
+//! 20%):
 //!
-//! | workload | ours, 1 thread | ours exact, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
-//! |---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 17.2 | 13.8 | 9.0 | 4.8 | 46.1 | 52.3 |
-//! | 2D F2, 1024^2 | 24.6 | 20.3 | 15.9 | 6.1 | - | 41.7 |
-//! | 3D F1, 128^3 | 49.2 | 59.3 | 28.6 | 17.7 | 94.7 | 132.9 |
-//! | 3D F2, 128^3 | 59.9 | 70.2 | 38.3 | 19.0 | - | 129.1 |
+//! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
+//! |---|---|---|---|---|---|---|---|
+//! | 2D F1, 1024^2 | 3.8 | 4.8 | 10.1 | 4.2 | 4.8 | 42.2 | 38.4 |
+//! | 2D F2, 1024^2 | 10.6 | 11.7 | 17.5 | 10.0 | 5.9 | - | 39.1 |
+//! | 3D F1, 128^3 | 35.8 | 39.4 | 70.2 | 21.3 | 17.0 | 80.5 | 127.6 |
+//! | 3D F2, 128^3 | 49.4 | 68.5 | 88.5 | 31.9 | 17.3 | - | 130.5 |
 //!
-//! As ratios, one thread against one thread: 2.7x (2D) and 1.9x (3D) the speed of noise-rs,
-//! 3.0x and 2.7x that of fastnoise-lite, and 0.35x and 0.36x that of simdnoise, whose points
-//! sit on circles (no exact search needed) and whose F1 is squared. Two threads give 1.7x to
-//! 1.9x one. The exact search costs 1.0x to 1.2x the `3^d` search. Still to come: a region
-//! renderer that reuses each cell's feature point across the samples in it, and fully unrolled
-//! networks.
+//! As ratios, one thread against one thread: 2D F1 at 1.3x the speed of simdnoise, 11x that of
+//! noise-rs and 10x that of fastnoise-lite; 3D F1 at 0.47x simdnoise, 2.2x noise-rs and 3.6x
+//! fastnoise-lite. (simdnoise keeps its points on circles, needs no exact search and returns
+//! squared F1 and no ids.) The tables make rendering 1.7x to 2.7x the per-point path. The
+//! exact search costs 1.1x to 1.4x the `3^d` search. Two threads give 1.7x one in 3D but about
+//! 1.0x in 2D (not yet explained; a 1024^2 render takes 4 ms, and the fresh 8 MB output it
+//! allocates and faults in each time is the first suspect).
 //!
 //! ## Pictures
 //!
@@ -80,6 +85,7 @@ mod noise;
 pub mod oracle;
 pub mod poisson;
 mod program;
+mod region;
 
 pub use basis::{Feature, Lattice, Motion, feature_at, nearest, split};
 pub use exact::{Plan, Search};

@@ -5,7 +5,7 @@
 //! into distances. Every metric is at least as large as the largest absolute component of the
 //! offset, which is what the exact search's bound relies on.
 
-use worley_shade::{Real, Tuple};
+use worley_shade::{Real, Tuple, array};
 
 /// A distance metric for the basis functions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,6 +57,35 @@ impl Metric {
                     |x| x.pow(R::splat(p)),
                 )
                 .sum(),
+        }
+    }
+
+    /// The keys of `N` offsets, the metric chosen once for all of them rather than per
+    /// offset; each is exactly [`Metric::key`] of its offset.
+    #[inline(always)]
+    #[must_use]
+    pub fn keys<R: Real, const D: usize, const N: usize>(self, d: &[Tuple<R, D>; N]) -> [R; N] {
+        match self {
+            Metric::Euclidean => array(
+                #[inline(always)]
+                |n| Metric::Euclidean.key(d[n]),
+            ),
+            Metric::SquaredEuclidean => array(
+                #[inline(always)]
+                |n| Metric::SquaredEuclidean.key(d[n]),
+            ),
+            Metric::Manhattan => array(
+                #[inline(always)]
+                |n| Metric::Manhattan.key(d[n]),
+            ),
+            Metric::Chebyshev => array(
+                #[inline(always)]
+                |n| Metric::Chebyshev.key(d[n]),
+            ),
+            Metric::Minkowski(p) => array(
+                #[inline(always)]
+                |n| Metric::Minkowski(p).key(d[n]),
+            ),
         }
     }
 

@@ -224,25 +224,45 @@ impl Network {
     /// are disjoint, it is written back slot pair by slot pair, which is the same result
     /// without copying the untouched slots.
     ///
+    /// The comparators are stored layer after layer, so one loop over all of them runs the
+    /// layers in order. For networks of up to [`UNROLLED`] comparators that loop, with its
+    /// constant trip count and constant slot numbers, is what the compiler unrolls into
+    /// straight-line code with every slot in a register; larger networks run layer by layer
+    /// as loops, which keeps their code (and compile time) small.
+    ///
     /// # Panics
     /// If `N` is not the network's length.
     #[inline(always)]
     #[must_use]
     pub fn apply<R: Real, T: Keyed<R>, const N: usize>(&self, t: Tuple<T, N>) -> Tuple<T, N> {
         assert_eq!(N, self.n, "network length");
+        #[inline(always)]
+        fn compare<R: Real, T: Keyed<R>, const N: usize>(t: &mut Tuple<T, N>, (i, j): (u8, u8)) {
+            let (lo, hi) = (t.0[i as usize], t.0[j as usize]);
+            // Swap where the pair is out of order: the high slot's key is below the low's.
+            let swap = hi.key().lt(lo.key());
+            t.0[i as usize] = T::select(swap, hi, lo);
+            t.0[j as usize] = T::select(swap, lo, hi);
+        }
         let mut t = t;
-        for l in 0..self.depth {
-            for &(i, j) in self.layer(l) {
-                let (lo, hi) = (t.0[i as usize], t.0[j as usize]);
-                // Swap where the pair is out of order: the high slot's key is below the low's.
-                let swap = hi.key().lt(lo.key());
-                t.0[i as usize] = T::select(swap, hi, lo);
-                t.0[j as usize] = T::select(swap, lo, hi);
+        if self.count <= UNROLLED {
+            for &pair in &self.pairs[..self.count] {
+                compare(&mut t, pair);
+            }
+        } else {
+            for l in 0..self.depth {
+                for &pair in self.layer(l) {
+                    compare(&mut t, pair);
+                }
             }
         }
         t
     }
 }
+
+/// The most comparators a network may have to be unrolled by [`Network::apply`] (the 2D
+/// networks and the 3D one for F1).
+pub const UNROLLED: usize = 32;
 
 /// The selection network of `K` out of `N`, as a compile-time constant.
 pub struct Selection<const N: usize, const K: usize>;

@@ -4,12 +4,13 @@
 use std::num::Wrapping;
 
 use rayon::prelude::*;
-use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, W32, dispatch};
+use worley_shade::{Real, Tuple, W32};
 
 use crate::basis::{Lattice, nearest};
 use crate::exact::{Plan, Search};
 use crate::hash::seed_offset;
 use crate::metric::Metric;
+use crate::region::{Row, run_row};
 
 /// An invalid configuration or input.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -332,7 +333,7 @@ impl Noise {
     }
 
     /// The lattice parameters for executor `R`, with `u` making its integer constants.
-    fn lattice<R: Real, const D: usize>(&self, u: impl Fn(u32) -> R::U) -> Lattice<R, D> {
+    pub(crate) fn lattice<R: Real, const D: usize>(&self, u: impl Fn(u32) -> R::U) -> Lattice<R, D> {
         let period = self.config.period.clone().unwrap_or_else(|| vec![1; D]);
         Lattice {
             jitter: R::splat(self.config.jitter),
@@ -419,7 +420,8 @@ impl Noise {
         Ok(axes.iter().zip(index).map(|(&axis, &i)| axis_point(axis, i, sp)).unzip())
     }
 
-    /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes. Sample
+    /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes, each
+    /// cell's feature point made once per row (see the crate's `region` module). Sample
     /// `i` is exactly [`Noise::sample_split`] at [`Noise::region_point`]`(region, i)`, whatever
     /// the thread count.
     pub fn render(&self, region: &Region) -> Result<Field, CellularError> {
@@ -427,11 +429,15 @@ impl Noise {
         let k = self.config.k;
         let row = region.size[0] as usize;
         let rows = region.size[1..].iter().map(|&s| s as usize).product::<usize>();
-        let mut distances = vec![0.0f32; row * rows * k];
-        let mut ids = vec![0u32; row * rows * k];
+        let total = row * rows * k;
+        let (mut distances, mut ids) = (Vec::<f32>::with_capacity(total), Vec::<u32>::with_capacity(total));
         let sp = region.spacing as f32;
-        distances.par_chunks_mut(row * k).zip(ids.par_chunks_mut(row * k)).enumerate().for_each(
-            |(r, (d, id))| {
+        // The rows write the buffers in parallel (no serial zeroing first).
+        distances.spare_capacity_mut()[..total]
+            .par_chunks_mut(row * k)
+            .zip(ids.spare_capacity_mut()[..total].par_chunks_mut(row * k))
+            .enumerate()
+            .for_each(|(r, (d, id))| {
                 let mut rest = r;
                 let mut cell = [0i32; 4];
                 let mut local = [0f32; 4];
@@ -441,10 +447,15 @@ impl Noise {
                     rest /= n;
                     (cell[a], local[a]) = axis_point(axes[a], i, sp);
                 }
-                let job = Row { noise: self, x0: axes[0], sp, cell, local, d, id };
-                by_shape!(self.config.dims, k, run_row(job))
-            },
-        );
+                let row = Row { noise: self, x0: axes[0], spacing: sp, cell, local, distances: d, ids: id };
+                by_shape!(self.config.dims, k, run_row(row))
+            });
+        // SAFETY: the chunks cover the first `total` elements of both buffers, and the row
+        // renderer writes every element of its chunk (a panic there never reaches this line).
+        unsafe {
+            distances.set_len(total);
+            ids.set_len(total);
+        }
         Ok(Field { size: region.size.clone(), k, distances, ids })
     }
 }
@@ -465,59 +476,4 @@ fn axis_point((c0, f0): (i32, f32), i: u32, spacing: f32) -> (i32, f32) {
     let q = f0 + i as f32 * spacing;
     let fl = q.floor();
     ((c0 as u32).wrapping_add(<f32 as Real>::to_i32(fl).0) as i32, q - fl)
-}
-
-/// One row of a region: axis 0 varies, the other axes are fixed.
-struct Row<'a> {
-    noise: &'a Noise,
-    x0: (i32, f32),
-    sp: f32,
-    cell: [i32; 4],
-    local: [f32; 4],
-    d: &'a mut [f32],
-    id: &'a mut [u32],
-}
-
-fn run_row<const D: usize, const N: usize, const K: usize>(row: Row<'_>) {
-    dispatch(RowKernel::<D, N, K>(row));
-}
-
-struct RowKernel<'a, const D: usize, const N: usize, const K: usize>(Row<'a>);
-
-impl<const D: usize, const N: usize, const K: usize> LaneKernel for RowKernel<'_, D, N, K> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        let Row { noise, x0, sp, cell, local, d, id } = self.0;
-        let lat = noise.lattice::<F32x16, D>(U32x16::splat);
-        let n = d.len() / K;
-        let mut i = 0;
-        while i < n {
-            let q = F32x16::ramp(i as f32) * sp + x0.1;
-            let fl = q.floor();
-            let c: Tuple<U32x16, D> = Tuple::from_fn(
-                #[inline(always)]
-                |a| {
-                    if a == 0 {
-                        U32x16::splat(x0.0 as u32) + fl.to_i32()
-                    } else {
-                        U32x16::splat(cell[a] as u32)
-                    }
-                },
-            );
-            let l: Tuple<F32x16, D> = Tuple::from_fn(
-                #[inline(always)]
-                |a| if a == 0 { q - fl } else { F32x16::splat(local[a]) },
-            );
-            let f = nearest::<F32x16, D, N, K>(&noise.plan, &lat, c, l);
-            let m = (n - i).min(16);
-            for lane in 0..m {
-                for (kk, feat) in f.iter().enumerate() {
-                    d[(i + lane) * K + kk] = feat.distance.0[lane];
-                    id[(i + lane) * K + kk] = feat.id.0[lane];
-                }
-            }
-            i += 16;
-        }
-    }
 }

@@ -109,47 +109,91 @@ fn far_from_the_origin_is_as_sharp_as_near_it() {
     }
 }
 
+/// Renders `region` on a pool of `threads` threads.
+fn render_on(threads: usize, noise: &worley_cellular::Noise, region: &Region) -> worley_cellular::Field {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(|| noise.render(region).unwrap())
+}
+
+/// Every sample of `field` has the per-point path's bits at [`Noise::region_point`].
+fn assert_per_point(
+    noise: &worley_cellular::Noise,
+    region: &Region,
+    field: &worley_cellular::Field,
+    what: &str,
+) {
+    let k = noise.config().k;
+    let total: usize = region.size.iter().map(|&s| s as usize).product();
+    for i in 0..total {
+        let mut rest = i;
+        let index: Vec<u32> = region
+            .size
+            .iter()
+            .map(|&s| {
+                let v = rest % s as usize;
+                rest /= s as usize;
+                v as u32
+            })
+            .collect();
+        let (cell, local) = noise.region_point(region, &index).unwrap();
+        let s = noise.sample_split(&cell, &local);
+        for j in 0..k {
+            assert_eq!(
+                (field.distances[i * k + j].to_bits(), field.ids[i * k + j]),
+                (s.distances[j].to_bits(), s.ids[j]),
+                "{what}: sample {index:?}, F{}",
+                j + 1
+            );
+        }
+    }
+}
+
 #[test]
 fn renders_agree_with_the_per_point_path_and_across_thread_counts() {
+    let metrics = [
+        Metric::Euclidean,
+        Metric::SquaredEuclidean,
+        Metric::Manhattan,
+        Metric::Chebyshev,
+        Metric::Minkowski(3.0),
+    ];
+    // Spacings whose chunks of 16 samples stay in one cell (1/16 from a cell border), cross one
+    // border (the row renderer's tables), or span several (its per-point fallback).
+    let spacings = [1.0 / 16.0, 0.0371, 1.0 / 17.0, 0.173, 1.3];
+    let mut rng = worley_cellular::oracle::Rng(5);
     for dims in 1..=4 {
-        let noise = Cellular::default().dims(dims).k(3).jitter(0.9).seed(11).build().unwrap();
-        let size: Vec<u32> = [37, 5, 3, 2][..dims].to_vec();
-        let region = Region {
-            origin: vec![-3.3, 1e6 + 0.25, 7.0, -2.0][..dims].to_vec(),
-            size: size.clone(),
-            spacing: 0.173,
-        };
-        let one = rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap()
-            .install(|| noise.render(&region).unwrap());
-        let two = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap()
-            .install(|| noise.render(&region).unwrap());
-        assert_eq!(one, two);
-        let total: usize = size.iter().map(|&s| s as usize).product();
-        for i in (0..total).step_by(7) {
-            let mut rest = i;
-            let index: Vec<u32> = size
-                .iter()
-                .map(|&s| {
-                    let v = rest % s as usize;
-                    rest /= s as usize;
-                    v as u32
-                })
-                .collect();
-            let (cell, local) = noise.region_point(&region, &index).unwrap();
-            let s = noise.sample_split(&cell, &local);
-            for k in 0..3 {
-                assert_eq!(
-                    one.distances[i * 3 + k].to_bits(),
-                    s.distances[k].to_bits(),
-                    "dims {dims}, sample {i}"
-                );
-                assert_eq!(one.ids[i * 3 + k], s.ids[k]);
+        for k in 1..=4 {
+            for case in 0..10 {
+                let mut config = Cellular::default()
+                    .dims(dims)
+                    .k(k)
+                    .jitter([0.0, 0.3, 0.75, 1.0][rng.bits() as usize % 4])
+                    .seed(rng.bits() as u32)
+                    .metric(metrics[rng.bits() as usize % metrics.len()])
+                    .search(if rng.bits() % 2 == 0 { Search::Exact } else { Search::Paper });
+                if case % 3 == 0 {
+                    config = config.period(&[3, 4, 2, 5][..dims]);
+                }
+                let noise = config.build().unwrap();
+                // Whole-cell origins (exact ties at jitter 0), and ones far from the origin.
+                let origin: Vec<f64> = (0..dims)
+                    .map(|_| match rng.bits() % 3 {
+                        0 => (rng.cell() % 50) as f64,
+                        1 => 1e6 + f64::from(rng.unit()),
+                        _ => f64::from(rng.cell() % 1000) + f64::from(rng.unit()),
+                    })
+                    .collect();
+                let region = Region {
+                    origin,
+                    size: [71, 3, 2, 2][..dims].to_vec(),
+                    spacing: spacings[rng.bits() as usize % spacings.len()],
+                };
+                let one = render_on(1, &noise, &region);
+                assert_eq!(one, render_on(2, &noise, &region), "{config:?} on 1 and 2 threads");
+                assert_per_point(&noise, &region, &one, &format!("{config:?}, {region:?}"));
             }
         }
     }

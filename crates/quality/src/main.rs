@@ -1,8 +1,12 @@
-//! `worley-quality [OUT] [--quick] [--dieharder | --dieharder-all]`: regenerates every table
-//! and plot of the noise-quality study into `OUT` (default `docs/quality`): `README.md` and its
-//! PNGs, and with `--dieharder` also `dieharder.md` (slow: each hash and stream through 14
-//! dieharder tests, about half an hour here; `--dieharder-all` runs the whole battery, hours).
-//! `--quick` takes fewer samples, for a look in seconds.
+//! `worley-quality [OUT] [--quick]`: regenerates every table and plot of the noise-quality
+//! study into `OUT` (default `docs/quality`): `README.md` and its PNGs. `--quick` takes fewer
+//! samples, for a look in seconds.
+//!
+//! `worley-quality [OUT] --dieharder [--all]` runs dieharder instead, on every hash and stream,
+//! into `OUT/dieharder.md`: its 14 fast tests (about half an hour here), or with `--all` the
+//! whole battery (many hours; the 14 fast tests on every stream first). Each finished test is
+//! kept in `OUT/dieharder/`, so a stopped run goes on where it stopped, and the table is
+//! rewritten after every test.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -12,7 +16,7 @@ use anyhow::Context;
 use worley_cellular::oracle::Rng;
 use worley_cellular::{Cellular, Poisson, Region};
 use worley_quality::avalanche::{Avalanche, LATTICE_INPUTS, LATTICE_OUTPUTS};
-use worley_quality::dieharder::{self, Tests, Verdict};
+use worley_quality::dieharder::{self, Log, Run, Verdict};
 use worley_quality::distribution::{Moments, grid_simulation, measured, poisson_theory};
 use worley_quality::exactness::curve;
 use worley_quality::hashes::CellHash;
@@ -21,10 +25,6 @@ use worley_quality::plot::{Axes, Series, SeriesLabelPosition, bias_maps, lines};
 use worley_quality::process::Process;
 use worley_quality::speed;
 use worley_quality::streams::{Bits, Stream, chi_square, chi_square_quantile};
-
-/// The dieharder tests run on every hash and stream: fast ones that cover birthday spacings,
-/// ranks, bit streams, overlapping permutations, runs, the STS tests and the DAB tests.
-const DIEHARDER_TESTS: [u32; 14] = [0, 2, 3, 4, 8, 10, 13, 15, 100, 101, 102, 203, 205, 209];
 
 struct Sizes {
     words: u32,
@@ -35,13 +35,14 @@ struct Sizes {
 }
 
 fn main() -> anyhow::Result<()> {
-    const USAGE: &str = "usage: worley-quality [OUT] [--quick] [--dieharder | --dieharder-all]  (OUT defaults to docs/quality)";
-    let (mut quick, mut run_dieharder, mut out) = (false, None, PathBuf::from("docs/quality"));
+    const USAGE: &str = "usage: worley-quality [OUT] [--quick] | worley-quality [OUT] --dieharder [--all]  (OUT defaults to docs/quality)";
+    let (mut quick, mut run_dieharder, mut all, mut out) =
+        (false, false, false, PathBuf::from("docs/quality"));
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
             "--quick" => quick = true,
-            "--dieharder" => run_dieharder = Some(Tests::Some(&DIEHARDER_TESTS)),
-            "--dieharder-all" => run_dieharder = Some(Tests::All),
+            "--dieharder" => run_dieharder = true,
+            "--all" => all = true,
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -53,7 +54,14 @@ fn main() -> anyhow::Result<()> {
             dir => out = PathBuf::from(dir),
         }
     }
+    if all && !run_dieharder || quick && run_dieharder {
+        eprintln!("worley-quality: --all goes with --dieharder, --quick without it\n{USAGE}");
+        std::process::exit(2);
+    }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot make {}", out.display()))?;
+    if run_dieharder {
+        return dieharder_tables(&out, &if all { dieharder::battery() } else { dieharder::quick() });
+    }
     let sizes = if quick {
         Sizes { words: 1 << 22, trials: 4_000, samples: 100_000, images: 2, exactness: 20_000 }
     } else {
@@ -68,9 +76,6 @@ fn main() -> anyhow::Result<()> {
         rayon::current_num_threads()
     )?;
     hashes(&mut md, &out, &sizes)?;
-    if let Some(tests) = run_dieharder {
-        dieharder_tables(&out, tests)?;
-    }
     if out.join("dieharder.md").exists() {
         writeln!(md, "The dieharder battery on every hash and stream is in [dieharder.md](dieharder.md).\n")?;
     }
@@ -140,48 +145,103 @@ fn hashes(md: &mut String, out: &Path, sizes: &Sizes) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn dieharder_tables(out: &Path, tests: Tests<'_>) -> anyhow::Result<()> {
+/// The hash and bits of every dieharder run: pcg3d's top 24 bits (the part the lattice uses),
+/// then every hash's whole words.
+fn dieharder_pairs() -> impl Iterator<Item = (CellHash, Bits)> {
+    [(CellHash::Pcg3d, Bits::Top24)].into_iter().chain(CellHash::ALL.iter().map(|&h| (h, Bits::Whole)))
+}
+
+fn dieharder_tables(out: &Path, runs: &[Run]) -> anyhow::Result<()> {
     anyhow::ensure!(dieharder::available(), "dieharder is not installed (apt-get install dieharder)");
-    let t = step("dieharder (slow)");
-    let mut md = String::from(
-        "# dieharder on the cell hashes\n\nEach hash's words along each stream (see the README), read by \
-         `dieharder -g 200` (raw words on standard input). P = passed, W = weak (p below 0.005 or above \
-         0.995: expected about once in a hundred), F = failed (p below 1e-6 or above 1 - 1e-6).\n\n",
-    );
-    writeln!(md, "| hash | stream | passed | weak | failed | failed tests |\n|---|---|---|---|---|---|")?;
-    // pcg3d's top 24 bits, the part the lattice uses; then every hash's whole words.
-    let runs =
-        [(CellHash::Pcg3d, Bits::Top24)].into_iter().chain(CellHash::ALL.iter().map(|&h| (h, Bits::Whole)));
-    for (hash, bits) in runs {
+    let t = step("dieharder (slow; stop it at any time, a rerun goes on where it stopped)");
+    let dir = out.join("dieharder");
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    let mut logs = Vec::new();
+    for (hash, bits) in dieharder_pairs() {
         for stream in Stream::ALL {
-            let outcomes = dieharder::run(hash, stream, bits, tests)?;
-            let count = |v: Verdict| outcomes.iter().filter(|o| o.verdict == v).count();
-            let failed: Vec<&str> =
-                outcomes.iter().filter(|o| o.verdict == Verdict::Failed).map(|o| o.test.as_str()).collect();
-            let name = match bits {
-                Bits::Whole => hash.name().to_string(),
-                Bits::Top24 => format!("{} (top 24 bits)", hash.name()),
-            };
-            let list = match failed.len() {
-                0 => "-".to_string(),
-                n if n == outcomes.len() => "all".to_string(),
-                _ => failed.join(", "),
-            };
-            let (p, w, f) = (count(Verdict::Passed), count(Verdict::Weak), count(Verdict::Failed));
-            writeln!(md, "| {name} | {} | {p} | {w} | {f} | {list} |", stream.name())?;
-            eprintln!("  {name} {}: {p} passed, {w} weak, {f} failed", stream.name());
+            let file = format!(
+                "{}-{}-{}.txt",
+                hash.name(),
+                match bits {
+                    Bits::Whole => "whole",
+                    Bits::Top24 => "top24",
+                },
+                stream.name().replace(' ', "-")
+            );
+            logs.push((hash, bits, stream, Log::open(dir.join(file))?));
         }
     }
-    match tests {
-        Tests::Some(numbers) => writeln!(
-            md,
-            "\ndieharder tests run (`-d`): {numbers:?}, 14 of its 31 (the whole battery, `worley-quality \
-             --dieharder-all`, takes hours per stream on this machine)."
-        )?,
-        Tests::All => writeln!(md, "\nThe whole dieharder battery (`-a`).")?,
+    // The fast tests on every stream first, so the table covers every stream early.
+    let quick = dieharder::quick();
+    let (fast, slow): (Vec<Run>, Vec<Run>) = runs.iter().copied().partition(|r| quick.contains(r));
+    for group in [fast, slow] {
+        for i in 0..logs.len() {
+            for &n in &group {
+                let (hash, bits, stream, log) = &mut logs[i];
+                if log.has(n) {
+                    continue;
+                }
+                let started = Instant::now();
+                let lines = dieharder::run(*hash, *stream, *bits, n)?;
+                log.record(n, &lines)?;
+                eprintln!(
+                    "  {} {bits:?} {}: {n} in {:.0} s",
+                    hash.name(),
+                    stream.name(),
+                    started.elapsed().as_secs_f64()
+                );
+                write_dieharder_table(out, &logs_view(&logs))?;
+            }
+        }
     }
-    std::fs::write(out.join("dieharder.md"), md)?;
+    write_dieharder_table(out, &logs_view(&logs))?;
     eprintln!("  {:.0} s", t.elapsed().as_secs_f64());
+    Ok(())
+}
+
+type Entry<'a> = (CellHash, Bits, Stream, &'a Log);
+
+fn logs_view(logs: &[(CellHash, Bits, Stream, Log)]) -> Vec<Entry<'_>> {
+    logs.iter().map(|(h, b, s, l)| (*h, *b, *s, l)).collect()
+}
+
+fn write_dieharder_table(out: &Path, runs: &[Entry<'_>]) -> anyhow::Result<()> {
+    let mut md = String::from(
+        "# dieharder on the cell hashes\n\nEach hash's words along each stream (see the README), read by \
+         `dieharder -g 200 -d N` (raw words on standard input), one run at a time; made by `cargo run \
+         --release -p worley-quality -- --dieharder --all` (the raw results are in `dieharder/`). P = \
+         passed, W = weak (p below 0.005 or above 0.995: expected about once in a hundred), F = failed \
+         (p below 1e-6 or above 1 - 1e-6). Runs: of the 79 that make dieharder's whole battery as `-a` \
+         runs it (its 30 tests but `diehard_sums`, which dieharder marks \"Do Not Use\"; the RGB tests \
+         at each of their tuple sizes and lags), how many have run on that stream; a run can give \
+         several results.\n\n",
+    );
+    writeln!(
+        md,
+        "| hash | stream | runs | passed | weak | failed | failed tests |\n|---|---|---|---|---|---|---|"
+    )?;
+    for (hash, bits, stream, log) in runs {
+        let count = |v: Verdict| log.outcomes().filter(|o| o.verdict == v).count();
+        let mut failed: Vec<&str> =
+            log.outcomes().filter(|o| o.verdict == Verdict::Failed).map(|o| o.test.as_str()).collect();
+        failed.dedup();
+        let name = match bits {
+            Bits::Whole => hash.name().to_string(),
+            Bits::Top24 => format!("{} (top 24 bits)", hash.name()),
+        };
+        let total = log.outcomes().count();
+        let list = match failed.len() {
+            0 => "-".to_string(),
+            n if n == total => "all".to_string(),
+            _ => failed.join(", "),
+        };
+        let (p, w, f) = (count(Verdict::Passed), count(Verdict::Weak), count(Verdict::Failed));
+        writeln!(md, "| {name} | {} | {} | {p} | {w} | {f} | {list} |", stream.name(), log.runs().count())?;
+    }
+    let path = out.join("dieharder.md");
+    let tmp = out.join("dieharder.md.tmp");
+    std::fs::write(&tmp, md)?;
+    std::fs::rename(&tmp, &path)?;
     Ok(())
 }
 

@@ -339,6 +339,26 @@ pub fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
     dispatch_on(Isa::active(), kernel)
 }
 
+/// Runs `kernel` compiled for [`Isa::active`] if that is AVX2 or AVX-512, or gives it back
+/// unrun: for kernels worth their code only with wide vectors. No baseline copy of the kernel
+/// is compiled.
+#[inline]
+pub fn dispatch_wide<K: LaneKernel>(kernel: K) -> Result<K::Output, K> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let isa = Isa::active();
+        if isa == Isa::Avx512 {
+            // SAFETY: the CPU supports every feature `run_avx512` enables (checked by detect).
+            return Ok(unsafe { x86::run_avx512(kernel) });
+        }
+        if isa == Isa::Avx2 {
+            // SAFETY: as above, for AVX2 and FMA.
+            return Ok(unsafe { x86::run_avx2(kernel) });
+        }
+    }
+    Err(kernel)
+}
+
 /// Runs `kernel` compiled for `isa`, or for the best instruction set below it that the CPU has.
 #[inline]
 pub fn dispatch_on<K: LaneKernel>(isa: Isa, kernel: K) -> K::Output {
@@ -421,6 +441,22 @@ mod tests {
         fn run(self) -> f32 {
             let x = F32x16::ramp(1.0).sqrt().sin();
             x.0.iter().sum()
+        }
+    }
+
+    #[test]
+    fn dispatch_wide_runs_only_with_wide_vectors() {
+        struct Twice(f32);
+        impl LaneKernel for Twice {
+            type Output = f32;
+            #[inline(always)]
+            fn run(self) -> f32 {
+                (F32x16::splat(self.0) * 2.0).0[3]
+            }
+        }
+        match dispatch_wide(Twice(1.5)) {
+            Ok(v) => assert!(Isa::active() != Isa::Baseline && v == 3.0),
+            Err(Twice(x)) => assert!(Isa::active() == Isa::Baseline && x == 1.5),
         }
     }
 

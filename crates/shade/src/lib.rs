@@ -82,7 +82,7 @@ pub use error::{NameKind, PortDesc, ShadeError};
 pub use eval::Evaluator;
 pub use export::{Lang, ShaderCode};
 pub use ir::{Op, Program, ScalarType, Uniform, UniformKind};
-pub use lanes::{F32x16, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on};
+pub use lanes::{F32x16, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on, dispatch_wide};
 pub use real::{Bundle, LeafZip, Mask, Real, Uint, W32};
 pub use record::{PortValue, RecBool, RecF32, RecLeaf, RecU32, Recorder};
 pub use tuple::{Tuple, Vec2, Vec3, Vec4, array};

@@ -11,6 +11,8 @@
 //! - `worley_1_thread`, `worley_all_cores`: [`Noise::render`] with the paper's `3^d` search,
 //!   inside a one-thread rayon pool, or on rayon's global pool (every core);
 //! - `worley_exact_1_thread`, `worley_exact_all_cores`: the same with [`Search::Exact`];
+//! - `worley_into_1_thread`, `worley_into_all_cores`: the `3^d` render through
+//!   [`Noise::render_into`], into the same buffers every time (how an animation renders);
 //! - `worley_per_point_1_thread`: the `3^d` render of as many samples at twice the spacing,
 //!   where the renderer's per-cell tables do not apply and every sample hashes its own cells
 //!   (the per-point path, what a shader does);
@@ -195,6 +197,15 @@ fn bench_ours(g: &mut BenchmarkGroup<'_, WallTime>, one: &ThreadPool, w: Workloa
             b.iter(|| black_box(cell.render(black_box(&region)).expect("render")))
         });
     }
+    // Into buffers kept from call to call (no allocation, no page faults on fresh memory).
+    let cell = ours(w, Search::Paper);
+    let mut field = cell.render(&region).expect("render");
+    g.bench_function("worley_into_1_thread", |b| {
+        b.iter(|| one.install(|| cell.render_into(black_box(&region), &mut field).expect("render")))
+    });
+    g.bench_function("worley_into_all_cores", |b| {
+        b.iter(|| cell.render_into(black_box(&region), &mut field).expect("render"))
+    });
     // The same number of samples twice as far apart: above 1/16 cell the renderer takes the
     // per-point path (every sample hashes its own cells, as a shader does).
     let sparse = Region { spacing: 2.0 * SPACING, ..region };

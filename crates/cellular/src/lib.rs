@@ -67,9 +67,11 @@
 //! noise-rs and 10x that of fastnoise-lite; 3D F1 at 0.47x simdnoise, 2.2x noise-rs and 3.6x
 //! fastnoise-lite. (simdnoise keeps its points on circles, needs no exact search and returns
 //! squared F1 and no ids.) The tables make rendering 1.7x to 2.7x the per-point path. The
-//! exact search costs 1.1x to 1.4x the `3^d` search. Two threads give 1.7x one in 3D but about
-//! 1.0x in 2D (not yet explained; a 1024^2 render takes 4 ms, and the fresh 8 MB output it
-//! allocates and faults in each time is the first suspect).
+//! exact search costs 1.1x to 1.4x the `3^d` search. Two threads give 1.7x to 1.9x one, but a
+//! render that allocates its 8 MB output afresh can spend half its time in page faults,
+//! depending on the allocator's state (in the run above 2D gave 1.1x; the next run, 1.9x, 1.9 ns
+//! a sample). [`Noise::render_into`] reuses a [`Field`]'s buffers, as an animation would: 2.05x
+//! in 2D and 1.78x in 3D.
 //!
 //! ## Pictures
 //!

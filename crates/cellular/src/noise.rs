@@ -425,12 +425,25 @@ impl Noise {
     /// `i` is exactly [`Noise::sample_split`] at [`Noise::region_point`]`(region, i)`, whatever
     /// the thread count.
     pub fn render(&self, region: &Region) -> Result<Field, CellularError> {
+        let mut field = Field { size: Vec::new(), k: self.config.k, distances: Vec::new(), ids: Vec::new() };
+        self.render_into(region, &mut field)?;
+        Ok(field)
+    }
+
+    /// [`Noise::render`] into `field`, reusing its buffers: for frame after frame of an
+    /// animation, with no allocation (and no page faults on fresh memory) once they are big
+    /// enough. On an error `field` is left as it was.
+    pub fn render_into(&self, region: &Region, field: &mut Field) -> Result<(), CellularError> {
         let axes = self.region_axes(region)?;
         let k = self.config.k;
         let row = region.size[0] as usize;
         let rows = region.size[1..].iter().map(|&s| s as usize).product::<usize>();
         let total = row * rows * k;
-        let (mut distances, mut ids) = (Vec::<f32>::with_capacity(total), Vec::<u32>::with_capacity(total));
+        let (distances, ids) = (&mut field.distances, &mut field.ids);
+        distances.clear();
+        ids.clear();
+        distances.reserve(total);
+        ids.reserve(total);
         let sp = region.spacing as f32;
         // The rows write the buffers in parallel (no serial zeroing first).
         distances.spare_capacity_mut()[..total]
@@ -456,7 +469,9 @@ impl Noise {
             distances.set_len(total);
             ids.set_len(total);
         }
-        Ok(Field { size: region.size.clone(), k, distances, ids })
+        field.size.clone_from(&region.size);
+        field.k = k;
+        Ok(())
     }
 }
 

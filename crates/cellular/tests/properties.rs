@@ -193,6 +193,12 @@ fn renders_agree_with_the_per_point_path_and_across_thread_counts() {
                 };
                 let one = render_on(1, &noise, &region);
                 assert_eq!(one, render_on(2, &noise, &region), "{config:?} on 1 and 2 threads");
+                // Into the buffers of another render (larger or smaller).
+                let other =
+                    Region { size: [case as u32 * 20 + 1, 3, 2, 2][..dims].to_vec(), ..region.clone() };
+                let mut reused = noise.render(&other).unwrap();
+                noise.render_into(&region, &mut reused).unwrap();
+                assert_eq!(reused, one, "{config:?} into reused buffers");
                 assert_per_point(&noise, &region, &one, &format!("{config:?}, {region:?}"));
             }
         }

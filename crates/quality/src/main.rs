@@ -229,13 +229,12 @@ fn write_dieharder_table(out: &Path, runs: &[Entry<'_>]) -> anyhow::Result<()> {
             Bits::Whole => hash.name().to_string(),
             Bits::Top24 => format!("{} (top 24 bits)", hash.name()),
         };
-        let total = log.outcomes().count();
-        let list = match failed.len() {
+        let (p, w, f) = (count(Verdict::Passed), count(Verdict::Weak), count(Verdict::Failed));
+        let list = match f {
             0 => "-".to_string(),
-            n if n == total => "all".to_string(),
+            _ if p + w == 0 => "all".to_string(),
             _ => failed.join(", "),
         };
-        let (p, w, f) = (count(Verdict::Passed), count(Verdict::Weak), count(Verdict::Failed));
         writeln!(md, "| {name} | {} | {} | {p} | {w} | {f} | {list} |", stream.name(), log.runs().count())?;
     }
     let path = out.join("dieharder.md");

@@ -228,9 +228,23 @@ fn placed<R: Real, const D: usize>(
     );
     let delta: Tuple<R, D> = Tuple::from_fn(
         #[inline(always)]
-        |i| (jittered.0[i] + (of.0[i] + 0.5)) - local.0[i],
+        |i| delta_along(jittered.0[i], half_past(of.0[i]), local.0[i]),
     );
     (c, delta, id)
+}
+
+/// A cell offset `of` plus one half: where the centre of that cell is, from the sample's cell.
+#[inline(always)]
+pub(crate) fn half_past<R: Real>(of: R) -> R {
+    of + 0.5
+}
+
+/// Feature point minus sample along one axis, from the point's jittered offset in its cell,
+/// its cell's centre ([`half_past`]) and the sample's local offset: the one expression every
+/// path computes a delta by, so that their bits agree.
+#[inline(always)]
+pub(crate) fn delta_along<R: Real>(jittered: R, centre: R, local: R) -> R {
+    (jittered + centre) - local
 }
 
 /// The constant `offset` as the offset tuples [`feature`] takes: integers and floats.

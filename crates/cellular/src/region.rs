@@ -19,7 +19,10 @@ use std::mem::MaybeUninit;
 use worley_shade::lanes::LANES;
 use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatch, dispatch_wide};
 
-use crate::basis::{Candidate, Lattice, block_offset, block_radius, cell_point, feature_at, nearest, select};
+use crate::basis::{
+    Candidate, Lattice, block_offset, block_radius, cell_point, delta_along, feature_at, half_past, nearest,
+    select,
+};
 use crate::exact::Plan;
 use crate::noise::Noise;
 
@@ -233,7 +236,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
             half: array(|n| {
                 Tuple::from_fn(
                     #[inline(always)]
-                    |a| F32x16::splat(offsets[n][a] as f32) + 0.5,
+                    |a| half_past(F32x16::splat(offsets[n][a] as f32)),
                 )
             }),
         }
@@ -258,7 +261,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
                     #[inline(always)]
                     |a| {
                         let i = e + a * self.width;
-                        (F32x16::splat(self.offsets[i]) + self.half[n].0[a]) - local.0[a]
+                        delta_along(F32x16::splat(self.offsets[i]), self.half[n].0[a], local.0[a])
                     },
                 )
             },

@@ -41,7 +41,12 @@
 //!   so their speed does not depend on jitter. noise-rs has fixed points (within 0.5 of the
 //!   centre) and prunes its search to the cells that can be closer; it works in `f64`.
 //! - Our render and simdnoise allocate their output on every call; the per-point peers (and our
-//!   scalar line) fill one buffer allocated before timing.
+//!   scalar line) fill one buffer allocated before timing. With glibc's default (dynamic) mmap
+//!   threshold, whether a call's megabytes come from the heap or from fresh pages that fault in
+//!   depends on the allocator's history, and the allocating lines vary by 2-3x from run to run
+//!   (one run measured 2D F2 at 4 ns a sample, the next at 13). For figures that repeat, fix
+//!   the threshold: `GLIBC_TUNABLES=glibc.malloc.mmap_threshold=268435456:glibc.malloc.trim_threshold=1073741824`
+//!   (every call's output then comes from the heap, as `render_into`'s buffers do).
 //!
 //! Each line takes about 1 s of warm-up and 3 s of measurement (10 samples, flat sampling), so
 //! the whole bench takes a few minutes even on two cores. Run it with

@@ -358,36 +358,106 @@ pub fn nearest<R: Real, const D: usize, const N: usize, const K: usize>(
     cell: Tuple<R::U, D>,
     local: Tuple<R, D>,
 ) -> [Feature<R, D>; K] {
-    assert!(N == plan.base_cells() && K == plan.k, "N and K are the plan's block size and k");
-    let r0 = block_radius(D, N);
-    let offsets: [[i32; D]; N] = array(
-        #[inline(always)]
-        |n| block_offset::<D>(n, r0),
-    );
-    // Every delta first, then every key, so the metric is chosen once, not per cell.
-    let deltas: [Tuple<R, D>; N] = array(
-        #[inline(always)]
-        |n| {
-            let (o, of) = offset_tuples(offsets[n]);
-            placed(plan, lat, cell, local, o, of).1
-        },
-    );
-    let keys = plan.metric.keys(&deltas);
-    let cands: Tuple<Candidate<R>, N> = Tuple::from_fn(
-        #[inline(always)]
-        |n| Candidate { key: keys[n], tag: R::U::splat(pack(offsets[n])) },
-    );
-    let best = select::<R, D, N, K>(
+    let best = search::<R, D, N, K>(
         plan,
-        lat.jitter,
-        local,
-        cands,
+        lat,
+        (cell, local),
+        #[inline(always)]
+        |offset, _| R::U::splat(pack(offset)),
         #[inline(always)]
         |o| candidate(plan, lat, cell, local, o),
     );
     array(
         #[inline(always)]
         |k| winner(plan, lat, cell, local, best[k]),
+    )
+}
+
+/// The distances and cell ids of the `K` nearest feature points to the sample at `local` in
+/// `cell`, nearest first: [`nearest`]'s bits, without rebuilding the winners (the candidates
+/// carry their ids), for renderers that need no more.
+#[inline(always)]
+#[must_use]
+pub(crate) fn nearest_ids<R: Real, const D: usize, const N: usize, const K: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    cell: Tuple<R::U, D>,
+    local: Tuple<R, D>,
+) -> [(R, R::U); K] {
+    let best = search::<R, D, N, K>(
+        plan,
+        lat,
+        (cell, local),
+        #[inline(always)]
+        |_, id| id,
+        #[inline(always)]
+        |o| {
+            let (key, f) = feature_at(plan, lat, cell, local, o);
+            Candidate::new(key, f.id)
+        },
+    );
+    distances_ids(plan.metric, &best)
+}
+
+/// The per-point search for the sample at `local` in `cell`: the base block's candidates,
+/// tagged by `tag` of their cell offset and id, through [`select`], with the ring's from
+/// `ring`.
+#[inline(always)]
+fn search<R: Real, const D: usize, const N: usize, const K: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    (cell, local): (Tuple<R::U, D>, Tuple<R, D>),
+    tag: impl Fn([i32; D], R::U) -> R::U,
+    ring: impl Fn([i32; D]) -> Candidate<R>,
+) -> [Candidate<R>; K] {
+    assert!(K == plan.k, "K is the plan's k");
+    select::<R, D, N, K>(plan, lat.jitter, local, base_candidates(plan, lat, cell, local, tag), ring)
+}
+
+/// The distances and tags of the winners `best` (tags that are cell ids).
+#[inline(always)]
+pub(crate) fn distances_ids<R: Real, const K: usize>(
+    metric: Metric,
+    best: &[Candidate<R>; K],
+) -> [(R, R::U); K] {
+    array(
+        #[inline(always)]
+        |k| (metric.distance(best[k].key), best[k].tag),
+    )
+}
+
+/// The candidates of the base block around the sample at `local` in `cell`, in block order,
+/// each tagged by `tag` of its cell offset and id.
+#[inline(always)]
+fn base_candidates<R: Real, const D: usize, const N: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    cell: Tuple<R::U, D>,
+    local: Tuple<R, D>,
+    tag: impl Fn([i32; D], R::U) -> R::U,
+) -> Tuple<Candidate<R>, N> {
+    assert!(N == plan.base_cells(), "N is the plan's block size");
+    let r0 = block_radius(D, N);
+    let offsets: [[i32; D]; N] = array(
+        #[inline(always)]
+        |n| block_offset::<D>(n, r0),
+    );
+    // Every delta first, then every key, so the metric is chosen once, not per cell.
+    let placed: [(Tuple<R, D>, R::U); N] = array(
+        #[inline(always)]
+        |n| {
+            let (o, of) = offset_tuples(offsets[n]);
+            let (_, delta, id) = placed(plan, lat, cell, local, o, of);
+            (delta, id)
+        },
+    );
+    let keys: [R; N] = plan.metric.keys(&array::<Tuple<R, D>, N>(
+        #[inline(always)]
+        |n| placed[n].0,
+    ));
+    Tuple::from_fn(
+        #[inline(always)]
+        |n| Candidate { key: keys[n], tag: tag(offsets[n], placed[n].1) },
     )
 }
 

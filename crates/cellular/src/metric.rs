@@ -35,28 +35,64 @@ impl Metric {
         }
     }
 
-    /// The sort key of offset `d`: monotone in the distance.
+    /// The sort key of offset `d`: monotone in the distance. Axis 0's share is joined last,
+    /// to the other axes' ([`Metric::rest_key`]), so that a renderer whose samples share those
+    /// axes can compute their share once ([`Metric::key_with_rest`]) and get the same bits.
     #[inline(always)]
     #[must_use]
     pub fn key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
+        if D == 1 { self.share(d.0[0]) } else { self.key_with_rest(d.0[0], self.rest_key(d)) }
+    }
+
+    /// The joined shares of axes 1.. of offset `d` (`D` at least 2): the part of its key that
+    /// does not depend on axis 0.
+    #[inline(always)]
+    #[must_use]
+    pub fn rest_key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
+        (2..D).fold(
+            self.share(d.0[1]),
+            #[inline(always)]
+            |acc, a| self.join(acc, self.share(d.0[a])),
+        )
+    }
+
+    /// The key of an offset whose axis 0 is `d0` and whose other axes make `rest`
+    /// ([`Metric::rest_key`]): bit for bit [`Metric::key`].
+    #[inline(always)]
+    #[must_use]
+    pub fn key_with_rest<R: Real>(self, d0: R, rest: R) -> R {
+        self.join(self.share(d0), rest)
+    }
+
+    /// One axis' share of a key.
+    #[inline(always)]
+    fn share<R: Real>(self, d: R) -> R {
         match self {
-            Metric::Euclidean | Metric::SquaredEuclidean => d.dot(d),
-            Metric::Manhattan => d.abs().sum(),
-            Metric::Chebyshev => {
-                let a = d.abs();
-                (1..D).fold(
-                    a.0[0],
-                    #[inline(always)]
-                    |m, i| m.max(a.0[i]),
-                )
-            }
-            Metric::Minkowski(p) => d
-                .abs()
-                .map(
-                    #[inline(always)]
-                    |x| x.pow(R::splat(p)),
-                )
-                .sum(),
+            Metric::Euclidean | Metric::SquaredEuclidean => d * d,
+            Metric::Manhattan | Metric::Chebyshev => d.abs(),
+            Metric::Minkowski(p) => d.abs().pow(R::splat(p)),
+        }
+    }
+
+    /// Two shares joined.
+    #[inline(always)]
+    fn join<R: Real>(self, a: R, b: R) -> R {
+        match self {
+            Metric::Chebyshev => a.max(b),
+            _ => a + b,
+        }
+    }
+
+    /// `f` of this metric, the match on it made here once: `f` inlined into each arm sees a
+    /// constant metric, so loops in it do not branch on the metric per step.
+    #[inline(always)]
+    pub fn chosen<T>(self, f: impl Fn(Metric) -> T) -> T {
+        match self {
+            Metric::Euclidean => f(Metric::Euclidean),
+            Metric::SquaredEuclidean => f(Metric::SquaredEuclidean),
+            Metric::Manhattan => f(Metric::Manhattan),
+            Metric::Chebyshev => f(Metric::Chebyshev),
+            Metric::Minkowski(p) => f(Metric::Minkowski(p)),
         }
     }
 
@@ -65,28 +101,15 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn keys<R: Real, const D: usize, const N: usize>(self, d: &[Tuple<R, D>; N]) -> [R; N] {
-        match self {
-            Metric::Euclidean => array(
-                #[inline(always)]
-                |n| Metric::Euclidean.key(d[n]),
-            ),
-            Metric::SquaredEuclidean => array(
-                #[inline(always)]
-                |n| Metric::SquaredEuclidean.key(d[n]),
-            ),
-            Metric::Manhattan => array(
-                #[inline(always)]
-                |n| Metric::Manhattan.key(d[n]),
-            ),
-            Metric::Chebyshev => array(
-                #[inline(always)]
-                |n| Metric::Chebyshev.key(d[n]),
-            ),
-            Metric::Minkowski(p) => array(
-                #[inline(always)]
-                |n| Metric::Minkowski(p).key(d[n]),
-            ),
-        }
+        self.chosen(
+            #[inline(always)]
+            |m| {
+                array(
+                    #[inline(always)]
+                    |n| m.key(d[n]),
+                )
+            },
+        )
     }
 
     /// The distance whose key is `key`.

@@ -224,11 +224,11 @@ impl Network {
     /// are disjoint, it is written back slot pair by slot pair, which is the same result
     /// without copying the untouched slots.
     ///
-    /// The comparators are stored layer after layer, so one loop over all of them runs the
-    /// layers in order. For networks of up to [`UNROLLED`] comparators that loop, with its
-    /// constant trip count and constant slot numbers, is what the compiler unrolls into
-    /// straight-line code with every slot in a register; larger networks run layer by layer
-    /// as loops, which keeps their code (and compile time) small.
+    /// The comparators are stored layer after layer, so running them in order runs the
+    /// layers in order. Networks of up to [`UNROLLED`] comparators are written out comparator
+    /// by comparator, which after inlining is straight-line code with constant slots (kept in
+    /// registers where they fit); larger networks run layer by layer as loops, which keeps
+    /// their code (and compile time) small.
     ///
     /// # Panics
     /// If `N` is not the network's length.
@@ -245,10 +245,20 @@ impl Network {
             t.0[j as usize] = T::select(swap, lo, hi);
         }
         let mut t = t;
+        /// Comparator `c` of the network, if it has one: written out once per `c`, so the
+        /// compiler sees straight-line code with constant slots rather than a loop it may
+        /// keep (and keep the slots in memory for).
+        macro_rules! unrolled {
+            ($($c:literal)*) => {
+                $(
+                    if $c < self.count {
+                        compare(&mut t, self.pairs[$c]);
+                    }
+                )*
+            };
+        }
         if self.count <= UNROLLED {
-            for &pair in &self.pairs[..self.count] {
-                compare(&mut t, pair);
-            }
+            unrolled!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
         } else {
             for l in 0..self.depth {
                 for &pair in self.layer(l) {
@@ -263,6 +273,7 @@ impl Network {
 /// The most comparators a network may have to be unrolled by [`Network::apply`] (the 2D
 /// networks and the 3D one for F1).
 pub const UNROLLED: usize = 32;
+const _: () = assert!(UNROLLED == 32, "Network::apply writes out 32 comparators");
 
 /// The selection network of `K` out of `N`, as a compile-time constant.
 pub struct Selection<const N: usize, const K: usize>;

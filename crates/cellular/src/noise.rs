@@ -10,7 +10,11 @@ use crate::basis::{Lattice, nearest};
 use crate::exact::{Plan, Search};
 use crate::hash::seed_offset;
 use crate::metric::Metric;
-use crate::region::{Row, run_row};
+use crate::region::{Band, Place, run_band};
+
+/// Rows per task of [`Noise::render_into`]: enough for rows in one cell to share their
+/// feature points, few enough to keep both cores busy on small regions.
+const BAND_ROWS: usize = 16;
 
 /// An invalid configuration or input.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -445,23 +449,30 @@ impl Noise {
         distances.reserve(total);
         ids.reserve(total);
         let sp = region.spacing as f32;
-        // The rows write the buffers in parallel (no serial zeroing first).
-        distances.spare_capacity_mut()[..total]
-            .par_chunks_mut(row * k)
-            .zip(ids.spare_capacity_mut()[..total].par_chunks_mut(row * k))
-            .enumerate()
-            .for_each(|(r, (d, id))| {
+        let places: Vec<Place> = (0..rows)
+            .map(|r| {
                 let mut rest = r;
-                let mut cell = [0i32; 4];
-                let mut local = [0f32; 4];
-                for a in 1..self.config.dims {
-                    let n = region.size[a] as usize;
-                    let i = (rest % n) as u32;
-                    rest /= n;
-                    (cell[a], local[a]) = axis_point(axes[a], i, sp);
+                let mut place = Place { cell: [0; 4], local: [0.0; 4] };
+                for (a, (&axis, &n)) in
+                    axes.iter().zip(&region.size).enumerate().take(self.config.dims).skip(1)
+                {
+                    let i = (rest % n as usize) as u32;
+                    rest /= n as usize;
+                    (place.cell[a], place.local[a]) = axis_point(axis, i, sp);
                 }
-                let row = Row { noise: self, x0: axes[0], spacing: sp, cell, local, distances: d, ids: id };
-                by_shape!(self.config.dims, k, run_row(row))
+                place
+            })
+            .collect();
+        // Bands of rows write the buffers in parallel (no serial zeroing first); rows of a
+        // band that share their cells share their feature points.
+        let band = row * k * BAND_ROWS;
+        distances.spare_capacity_mut()[..total]
+            .par_chunks_mut(band)
+            .zip(ids.spare_capacity_mut()[..total].par_chunks_mut(band))
+            .zip(places.par_chunks(BAND_ROWS))
+            .for_each(|((d, id), rows)| {
+                let band = Band { noise: self, x0: axes[0], spacing: sp, rows, distances: d, ids: id };
+                by_shape!(self.config.dims, k, run_band(band))
             });
         // SAFETY: the chunks cover the first `total` elements of both buffers, and the row
         // renderer writes every element of its chunk (a panic there never reaches this line).

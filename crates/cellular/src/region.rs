@@ -1,18 +1,22 @@
-//! Rendering a region row by row, each cell's feature point made once.
+//! Rendering a region band by band, each cell's feature point made once.
 //!
 //! Along a row of a region (axis 0 varies, the other axes are fixed) neighbouring samples
-//! share their cells, and the per-point search hashes the same cells again and again. The row
-//! renderer hashes every cell the row can reach once, 16 at a time, into a [`Table`]; then each
-//! chunk of up to 16 samples in one cell reads its candidates from the table (one broadcast
-//! each, shared by its lanes) instead of hashing them. Tables are made in 1D to 3D with AVX2 or
-//! AVX-512, where they pay for their code.
+//! share their cells, and the per-point search hashes the same cells again and again. The
+//! renderer takes the rows in bands (one task each); for rows in the same cells along the
+//! other axes it hashes every cell they can reach once, 16 at a time, into a [`Table`], and per
+//! row it computes each entry's share of the key along the other axes, which is the same for
+//! every sample of the row ([`Metric::rest_key`]). Each chunk of up to 16 samples in one cell
+//! then builds a candidate from two broadcasts (its axis-0 offset and that share) and its lanes'
+//! axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where a
+//! chunk needs them. Tables are made in 1D to 3D with AVX2 or AVX-512, where
+//! they pay for their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
-//! a chunk builds each candidate's key from it by the same operations in the same order, then
-//! runs the same search ([`select`]) over the same candidates in the same order, so every
-//! sample gets the per-point path's bits, ties included. Rows with fewer than 16 samples per
-//! cell (a spacing above 1/16 cell), whose chunks would leave lanes idle, take the per-point
-//! path itself.
+//! a chunk builds each candidate's key from it by the same operations in the same order
+//! ([`Metric::key`] joins axis 0's share last for this), then runs the same search
+//! ([`select`]) over the same candidates in the same order, so every sample gets the per-point
+//! path's bits, ties included. Rows with fewer than 16 samples per cell (a spacing above 1/16
+//! cell), whose chunks would leave lanes idle, take the per-point path itself.
 
 use std::mem::MaybeUninit;
 
@@ -20,121 +24,179 @@ use worley_shade::lanes::LANES;
 use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatch, dispatch_wide};
 
 use crate::basis::{
-    Candidate, Lattice, block_offset, block_radius, cell_point, delta_along, feature_at, half_past, nearest,
-    select,
+    Candidate, Lattice, block_offset, block_radius, cell_point, delta_along, distances_ids, half_past,
+    nearest_ids, select,
 };
 use crate::exact::Plan;
+use crate::metric::Metric;
 use crate::noise::Noise;
 
-/// One row of a region: axis 0 varies, the other axes are fixed; the output slices hold its
-/// `K` distances and ids per sample.
-pub(crate) struct Row<'a> {
+/// Where a row of a region lies along the axes other than 0: the cell and the local offset
+/// along each (axis 0's entries unused).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Place {
+    /// The row's cell along axes 1...
+    pub(crate) cell: [i32; 4],
+    /// The row's local offset along axes 1...
+    pub(crate) local: [f32; 4],
+}
+
+/// Consecutive rows of a region, rendered by one task: axis 0 varies along a row; the output
+/// slices hold the rows one after the other, `K` distances and ids per sample.
+pub(crate) struct Band<'a> {
     pub(crate) noise: &'a Noise,
-    /// Cell and local offset of the row's first sample along axis 0.
+    /// Cell and local offset of every row's first sample along axis 0.
     pub(crate) x0: (i32, f32),
     /// Spacing between samples, in cells.
     pub(crate) spacing: f32,
-    /// Cell of the row along the other axes.
-    pub(crate) cell: [i32; 4],
-    /// Local offset of the row along the other axes.
-    pub(crate) local: [f32; 4],
-    /// Where the row's distances go; every one is written.
+    /// Where each row lies along the other axes.
+    pub(crate) rows: &'a [Place],
+    /// Where the rows' distances go; every one is written.
     pub(crate) distances: &'a mut [MaybeUninit<f32>],
-    /// Where the row's ids go; every one is written.
+    /// Where the rows' ids go; every one is written.
     pub(crate) ids: &'a mut [MaybeUninit<u32>],
 }
 
-/// Renders `row` with SIMD lanes on the widest instruction set the CPU has: from tables where
-/// cells hold 16 samples or more (1D to 3D, with AVX2 or AVX-512), point by point otherwise.
-pub(crate) fn run_row<const D: usize, const N: usize, const K: usize>(row: Row<'_>) {
-    // Tables pay where a cell holds 16 samples or more: chunks fill their lanes. (In 4D, 27
-    // lines of table per row buy less, and the per-point path serves.)
-    let row = if D <= 3 && row.spacing * LANES as f32 <= 1.0 {
-        match dispatch_wide(TableRow::<D, N, K>(row)) {
-            Ok(()) => return,
-            Err(TableRow(row)) => row,
-        }
-    } else {
-        row
-    };
-    dispatch(PointRow::<D, N, K>(row));
+impl Band<'_> {
+    /// Samples per row.
+    fn row_len<const K: usize>(&self) -> usize {
+        self.distances.len() / (K * self.rows.len())
+    }
 }
 
-/// The lanes of chunk `i` of a row: their cells (axis 0 varying) and local offsets.
+/// Renders `band` with SIMD lanes on the widest instruction set the CPU has: from tables where
+/// cells hold 16 samples or more (1D to 3D, with AVX2 or AVX-512), point by point otherwise.
+pub(crate) fn run_band<const D: usize, const N: usize, const K: usize>(band: Band<'_>) {
+    // Tables pay where a cell holds 16 samples or more: chunks fill their lanes. (In 4D, 27
+    // lines of table per row buy less, and the per-point path serves.)
+    let band = if D <= 3 && band.spacing * LANES as f32 <= 1.0 {
+        match dispatch_wide(TableBand::<D, N, K>(band)) {
+            Ok(()) => return,
+            Err(TableBand(band)) => band,
+        }
+    } else {
+        band
+    };
+    dispatch(PointBand::<D, N, K>(band));
+}
+
+/// The lanes of chunk `i` of a row at `place`: their cells (axis 0 varying) and local offsets.
 #[inline(always)]
-fn chunk<const D: usize>(row: &Row<'_>, i: usize) -> (Tuple<U32x16, D>, Tuple<F32x16, D>) {
-    let q = F32x16::ramp(i as f32) * row.spacing + row.x0.1;
+fn chunk<const D: usize>(
+    (x0, spacing): ((i32, f32), f32),
+    place: &Place,
+    i: usize,
+) -> (Tuple<U32x16, D>, Tuple<F32x16, D>) {
+    let q = F32x16::ramp(i as f32) * spacing + x0.1;
     let fl = q.floor();
-    let cx = U32x16::splat(row.x0.0 as u32) + fl.to_i32();
+    let cx = U32x16::splat(x0.0 as u32) + fl.to_i32();
     (
         Tuple::from_fn(
             #[inline(always)]
-            |a| if a == 0 { cx } else { U32x16::splat(row.cell[a] as u32) },
+            |a| if a == 0 { cx } else { U32x16::splat(place.cell[a] as u32) },
         ),
         Tuple::from_fn(
             #[inline(always)]
-            |a| if a == 0 { q - fl } else { F32x16::splat(row.local[a]) },
+            |a| if a == 0 { q - fl } else { F32x16::splat(place.local[a]) },
         ),
     )
 }
 
-/// A row rendered point by point: the per-point search on each chunk.
-struct PointRow<'a, const D: usize, const N: usize, const K: usize>(Row<'a>);
+/// A band rendered point by point: the per-point search on each chunk.
+struct PointBand<'a, const D: usize, const N: usize, const K: usize>(Band<'a>);
 
-impl<const D: usize, const N: usize, const K: usize> LaneKernel for PointRow<'_, D, N, K> {
+impl<const D: usize, const N: usize, const K: usize> LaneKernel for PointBand<'_, D, N, K> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        let row = self.0;
-        let lat = row.noise.lattice::<F32x16, D>(U32x16::splat);
-        let n = row.distances.len() / K;
-        for i in (0..n).step_by(LANES) {
-            let (c, l) = chunk::<D>(&row, i);
-            let f = nearest::<F32x16, D, N, K>(row.noise.plan(), &lat, c, l);
-            let found: [(F32x16, U32x16); K] = array(
-                #[inline(always)]
-                |k| (f[k].distance, f[k].id),
-            );
-            store(&found, i, (n - i).min(LANES), row.distances, row.ids);
+        let band = self.0;
+        let n = band.row_len::<K>();
+        let lat = band.noise.lattice::<F32x16, D>(U32x16::splat);
+        let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
+        for (place, (distances, ids)) in band.rows.iter().zip(rows) {
+            for i in (0..n).step_by(LANES) {
+                let (c, l) = chunk::<D>((band.x0, band.spacing), place, i);
+                let found = nearest_ids::<F32x16, D, N, K>(band.noise.plan(), &lat, c, l);
+                store(&found, i, (n - i).min(LANES), distances, ids);
+            }
         }
     }
 }
 
-/// A row rendered from its table, chunk by chunk, each chunk in one cell.
-struct TableRow<'a, const D: usize, const N: usize, const K: usize>(Row<'a>);
+/// A band rendered from tables, chunk by chunk, each chunk in one cell; rows in the same cells
+/// along the other axes share one table's feature points.
+struct TableBand<'a, const D: usize, const N: usize, const K: usize>(Band<'a>);
 
-impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableRow<'_, D, N, K> {
+impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_, D, N, K> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        let row = self.0;
+        let band = self.0;
         if D > 3 {
             unreachable!("rows have tables in 1D to 3D");
         }
-        let plan = row.noise.plan();
-        let lat = row.noise.lattice::<F32x16, D>(U32x16::splat);
-        let r0 = block_radius(D, N);
-        let offsets: [[i32; D]; N] = array(
-            #[inline(always)]
-            |n| block_offset::<D>(n, r0),
-        );
-        let n = row.distances.len() / K;
-        let table = Table::<D, N>::new(plan, &lat, row_cells(row.x0, row.spacing, n), row.cell, &offsets, r0);
-        let mut i = 0;
-        while i < n {
-            // A chunk holds the next samples in the same cell as sample i (up to 16); the lanes
-            // past it repeat lane 0, so they cost no extra search.
-            let (mut c, mut l) = chunk::<D>(&row, i);
-            let first = c.0[0].0[0];
-            let m = c.0[0].0[..LANES.min(n - i)].iter().take_while(|&&x| x == first).count();
-            for lane in m..LANES {
-                (c.0[0].0[lane], l.0[0].0[lane]) = (first, l.0[0].0[0]);
+        let plan = band.noise.plan();
+        let lat = band.noise.lattice::<F32x16, D>(U32x16::splat);
+        let n = band.row_len::<K>();
+        let mut table = Table::<D, N>::new(plan.exact_radius, row_cells(band.x0, band.spacing, n));
+        let mut hashed: Option<[i32; 4]> = None;
+        let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
+        for (place, (distances, ids)) in band.rows.iter().zip(rows) {
+            if hashed != Some(place.cell) {
+                table.hash(plan, &lat, place.cell);
+                hashed = Some(place.cell);
             }
-            let found = table.nearest::<K>(plan, &lat, c, l);
-            store(&found, i, m, row.distances, row.ids);
-            i += m;
+            table.measure(plan.metric, place.local);
+            let mut i = 0;
+            while i < n {
+                let (c, l, m) = cell_chunk::<D>((band.x0, band.spacing), place, i, n);
+                let found = table.nearest::<K>(plan, &lat, c, l);
+                store(&found, i, m, distances, ids);
+                i += m;
+            }
         }
     }
+}
+
+/// The chunk of a row at `place` that starts at sample `i` (of `n`) and holds the samples
+/// in sample `i`'s cell, up to 16: its lanes' cells and local offsets (the lanes past the
+/// chunk repeat lane 0, so they cost no extra search), and its length.
+///
+/// Each lane in the chunk has the bits [`chunk`] gives it; the cell and the count are found
+/// from lane 0 with scalar arithmetic (the samples' positions grow along the lanes).
+#[inline(always)]
+fn cell_chunk<const D: usize>(
+    (x0, spacing): ((i32, f32), f32),
+    place: &Place,
+    i: usize,
+    n: usize,
+) -> (Tuple<U32x16, D>, Tuple<F32x16, D>, usize) {
+    // Lane j's position, as `F32x16::ramp(i) * spacing + x0.1` computes it.
+    let at = |j: usize| (i as f32 + j as f32) * spacing + x0.1;
+    let floor = at(0).floor();
+    let next = floor + 1.0;
+    // The first lane in the next cell: estimated, then made exact.
+    let mut m = (((next - x0.1) / spacing).ceil() - i as f32).clamp(1.0, LANES as f32) as usize;
+    while m > 1 && at(m - 1) >= next {
+        m -= 1;
+    }
+    while m < LANES && at(m) < next {
+        m += 1;
+    }
+    let q = F32x16::ramp(i as f32) * spacing + x0.1;
+    let local = F32x16::select(q.lt(F32x16::splat(next)), q - floor, F32x16::splat(at(0) - floor));
+    let cell = (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(floor).0);
+    (
+        Tuple::from_fn(
+            #[inline(always)]
+            |a| U32x16::splat(if a == 0 { cell } else { place.cell[a] as u32 }),
+        ),
+        Tuple::from_fn(
+            #[inline(always)]
+            |a| if a == 0 { local } else { F32x16::splat(place.local[a]) },
+        ),
+        m.min(n - i),
+    )
 }
 
 /// Writes the first `m` lanes of `found` as samples `i..i + m`.
@@ -146,11 +208,32 @@ fn store<const K: usize>(
     d: &mut [MaybeUninit<f32>],
     id: &mut [MaybeUninit<u32>],
 ) {
+    if K == 1 {
+        let (dist, cell_id) = (&found[0].0.0, &found[0].1.0);
+        if m == LANES {
+            // A whole vector: fixed-size copies, which compile to one store each.
+            put(&mut d[i..i + LANES], dist);
+            put(&mut id[i..i + LANES], cell_id);
+        } else {
+            put(&mut d[i..i + m], dist);
+            put(&mut id[i..i + m], cell_id);
+        }
+        return;
+    }
+    // Interleaved: sample after sample, its K values in a row.
     for lane in 0..m {
         for (k, (dist, cell_id)) in found.iter().enumerate() {
             d[(i + lane) * K + k].write(dist.0[lane]);
             id[(i + lane) * K + k].write(cell_id.0[lane]);
         }
+    }
+}
+
+/// Writes `v` into `out`, as far as the shorter goes.
+#[inline(always)]
+fn put<T: Copy>(out: &mut [MaybeUninit<T>], v: &[T]) {
+    for (o, &x) in out.iter_mut().zip(v) {
+        o.write(x);
     }
 }
 
@@ -165,10 +248,15 @@ fn row_cells(x0: (i32, f32), spacing: f32, n: usize) -> (u32, u32) {
     (cell(0), cell(n - 1))
 }
 
-/// The feature points of every cell a row's chunks can draw on: along axis 0 from `r0` cells
-/// before the row's first cell to `r0` after its last, for each offset of the other axes
-/// in the base block; and, per candidate of the base block, where it is in the table.
+/// The feature points of every cell a row's chunks can draw on, for the rows in one cell along
+/// the other axes: along axis 0 from `radius` cells before the row's first cell to `radius`
+/// after its last, one line for each offset of the other axes within `radius` (the base block,
+/// and the exact search's ring where it has one); and, for the row being rendered, each entry's
+/// share of the key along the other axes.
 struct Table<const D: usize, const N: usize> {
+    /// How far the table reaches from a chunk's cell along every axis: the base block's
+    /// radius, or the exact search's where it looks further.
+    radius: i32,
     /// The row's first axis-0 cell.
     first: u32,
     /// Entries per line (a multiple of 16).
@@ -177,40 +265,78 @@ struct Table<const D: usize, const N: usize> {
     offsets: Vec<f32>,
     /// Cell ids: line `m`, entry `e` at `m * width + e`.
     ids: Vec<u32>,
+    /// The key's share along the other axes ([`Metric::rest_key`]) of each entry, for the
+    /// row being rendered: line `m`, entry `e` at `m * width + e` (empty in 1D).
+    rest: Vec<f32>,
     /// Per candidate, the index of its axis-0 offset for a chunk in the row's first cell.
     offset_at: [usize; N],
-    /// Per candidate, the index of its id for a chunk in the row's first cell.
+    /// Per candidate, the index of its id and key share for a chunk in the row's first cell.
     id_at: [usize; N],
-    /// Per candidate, its cell offset plus one half, per axis, as the per-point search adds it.
-    half: [Tuple<F32x16, D>; N],
+    /// Per candidate, its axis-0 cell offset plus one half, as the per-point search adds it.
+    half: [F32x16; N],
 }
 
 impl<const D: usize, const N: usize> Table<D, N> {
-    /// The table of a row whose samples' axis-0 cells run from `cells.0` to `cells.1`, whose
-    /// other axes are in `cell`, with the base block `offsets` of radius `r0`.
+    /// An empty table reaching `radius` cells around chunks whose cells along axis 0 run from
+    /// `cells.0` to `cells.1`.
     #[inline(always)]
-    fn new(
-        plan: &Plan,
-        lat: &Lattice<F32x16, D>,
-        (first, last): (u32, u32),
-        cell: [i32; 4],
-        offsets: &[[i32; D]; N],
-        r0: i32,
-    ) -> Self {
-        let base = first.wrapping_sub(r0 as u32);
-        let entries = last.wrapping_sub(first) as usize + 1 + 2 * r0 as usize;
+    fn new(radius: u32, (first, last): (u32, u32)) -> Self {
+        let r0 = block_radius(D, N);
+        let radius = (radius as i32).max(r0);
+        let offsets: [[i32; D]; N] = array(
+            #[inline(always)]
+            |n| block_offset::<D>(n, r0),
+        );
+        let entries = last.wrapping_sub(first) as usize + 1 + 2 * radius as usize;
         let width = entries.div_ceil(LANES) * LANES;
-        let w = (2 * r0 + 1) as usize;
-        let lines = w.pow(D as u32 - 1);
-        let mut jittered = vec![0.0; lines * D * width];
-        let mut ids = vec![0; lines * width];
+        let lines = (2 * radius as usize + 1).pow(D as u32 - 1);
+        let mut table = Table {
+            radius,
+            first,
+            width,
+            offsets: vec![0.0; lines * D * width],
+            ids: vec![0; lines * width],
+            rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
+            offset_at: [0; N],
+            id_at: [0; N],
+            half: array(|n| half_past(F32x16::splat(offsets[n][0] as f32))),
+        };
+        for (n, o) in offsets.iter().enumerate() {
+            (table.offset_at[n], table.id_at[n]) = table.at(o);
+        }
+        table
+    }
+
+    /// Where the cell at offset `o` from a chunk in the row's first cell is: the index of its
+    /// axis-0 offset, and of its id and key share.
+    fn at(&self, o: &[i32; D]) -> (usize, usize) {
+        let w = 2 * self.radius as usize + 1;
+        let line = (1..D).rev().fold(0, |acc, a| acc * w + (o[a] + self.radius) as usize);
+        let x = (o[0] + self.radius) as usize;
+        (line * D * self.width + x, line * self.width + x)
+    }
+
+    /// Number of lines: one per offset of the other axes within the radius.
+    fn lines(&self) -> usize {
+        self.ids.len() / self.width
+    }
+
+    /// The other axes' offsets of line `m` (axis 0's entry is `-radius`).
+    fn line_offset(&self, m: usize) -> [i32; D] {
+        block_offset::<D>(m * (2 * self.radius as usize + 1), self.radius)
+    }
+
+    /// Fills the table with the feature points for rows in `cell` along the other axes.
+    #[inline(always)]
+    fn hash(&mut self, plan: &Plan, lat: &Lattice<F32x16, D>, cell: [i32; 4]) {
+        let base = self.first.wrapping_sub(self.radius as u32);
+        let width = self.width;
         let lane = U32x16(array(
             #[inline(always)]
             |i| i as u32,
         ));
-        for m in 0..lines {
-            // The other axes' offsets of line m: block offset m * w has axis 0 at -r0.
-            let o = block_offset::<D>(m * w, r0);
+        for m in 0..self.lines() {
+            let o = self.line_offset(m);
             for e in (0..width).step_by(LANES) {
                 let x = U32x16::splat(base.wrapping_add(e as u32)) + lane;
                 let c: Tuple<U32x16, D> = Tuple::from_fn(
@@ -220,25 +346,50 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 let (_, j, id) = cell_point(plan, lat, c);
                 for a in 0..D {
                     let at = (m * D + a) * width + e;
-                    jittered[at..at + LANES].copy_from_slice(&j.0[a].0);
+                    self.offsets[at..at + LANES].copy_from_slice(&j.0[a].0);
                 }
-                ids[m * width + e..m * width + e + LANES].copy_from_slice(&id.0);
+                self.ids[m * width + e..m * width + e + LANES].copy_from_slice(&id.0);
             }
         }
-        let line = |o: &[i32; D]| (1..D).rev().fold(0, |acc, a| acc * w + (o[a] + r0) as usize);
-        Table {
-            first,
-            width,
-            offsets: jittered,
-            ids,
-            offset_at: array(|n| line(&offsets[n]) * D * width + (offsets[n][0] + r0) as usize),
-            id_at: array(|n| line(&offsets[n]) * width + (offsets[n][0] + r0) as usize),
-            half: array(|n| {
-                Tuple::from_fn(
+    }
+
+    /// Computes every entry's key share along the other axes for the row at `local` there:
+    /// the same deltas, by the same operations, as the per-point search's.
+    #[inline(always)]
+    fn measure(&mut self, metric: Metric, local: [f32; 4]) {
+        if D == 1 {
+            return;
+        }
+        let width = self.width;
+        for m in 0..self.lines() {
+            let o = self.line_offset(m);
+            for e in (0..width).step_by(LANES) {
+                let d: Tuple<F32x16, D> = Tuple::from_fn(
                     #[inline(always)]
-                    |a| half_past(F32x16::splat(offsets[n][a] as f32)),
-                )
-            }),
+                    |a| {
+                        if a == 0 {
+                            return F32x16::splat(0.0);
+                        }
+                        let at = (m * D + a) * width + e;
+                        let jittered =
+                            F32x16(self.offsets[at..at + LANES].try_into().expect("a lane's worth"));
+                        delta_along(jittered, half_past(F32x16::splat(o[a] as f32)), F32x16::splat(local[a]))
+                    },
+                );
+                self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&metric.rest_key(d).0);
+            }
+        }
+    }
+
+    /// The key of the entry whose axis-0 offset is at `offset_at` and key share at `id_at`,
+    /// for lanes at `local0` along axis 0, its cell's centre `half` from theirs.
+    #[inline(always)]
+    fn key(&self, metric: Metric, offset_at: usize, half: F32x16, id_at: usize, local0: F32x16) -> F32x16 {
+        let d0 = delta_along(F32x16::splat(self.offsets[offset_at]), half, local0);
+        if D == 1 {
+            metric.key(Tuple([d0]))
+        } else {
+            metric.key_with_rest(d0, F32x16::splat(self.rest[id_at]))
         }
     }
 
@@ -253,26 +404,21 @@ impl<const D: usize, const N: usize> Table<D, N> {
         local: Tuple<F32x16, D>,
     ) -> [(F32x16, U32x16); K] {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
-        let deltas: [Tuple<F32x16, D>; N] = array(
+        // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
+        let keys: [F32x16; N] = plan.metric.chosen(
             #[inline(always)]
-            |n| {
-                let e = at + self.offset_at[n];
-                Tuple::from_fn(
+            |metric| {
+                array(
                     #[inline(always)]
-                    |a| {
-                        let i = e + a * self.width;
-                        delta_along(F32x16::splat(self.offsets[i]), self.half[n].0[a], local.0[a])
+                    |n| {
+                        self.key(metric, at + self.offset_at[n], self.half[n], at + self.id_at[n], local.0[0])
                     },
                 )
             },
         );
-        let keys = plan.metric.keys(&deltas);
         let cands: Tuple<Candidate<F32x16>, N> = Tuple::from_fn(
             #[inline(always)]
-            |n| {
-                let i = at + self.id_at[n];
-                Candidate::new(keys[n], U32x16::splat(self.ids[i]))
-            },
+            |n| Candidate::new(keys[n], U32x16::splat(self.ids[at + self.id_at[n]])),
         );
         let best = select::<F32x16, D, N, K>(
             plan,
@@ -281,13 +427,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
             cands,
             #[inline(always)]
             |o| {
-                let (key, f) = feature_at(plan, lat, cell, local, o);
-                Candidate::new(key, f.id)
+                let (offset_at, id_at) = self.at(&o);
+                let half = half_past(F32x16::splat(o[0] as f32));
+                let key = self.key(plan.metric, at + offset_at, half, at + id_at, local.0[0]);
+                Candidate::new(key, U32x16::splat(self.ids[at + id_at]))
             },
         );
-        array(
-            #[inline(always)]
-            |k| (plan.metric.distance(best[k].key), best[k].tag),
-        )
+        distances_ids(plan.metric, &best)
     }
 }

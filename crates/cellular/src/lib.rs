@@ -49,29 +49,31 @@
 //! ## Speed
 //!
 //! `cargo bench -p worley-cellular --bench peers` runs ours and the peers side by side (see
-//! the bench's docs for what each line does). [`Noise::render`] hashes each cell once per row
-//! of the region and reads the chunks' candidates from that table (the crate's `region`
-//! module), with the per-point path's bits; the per-point column is the same render at twice
-//! the spacing, where every sample hashes its own cells as a shader does. Measured on the 2-core
-//! AVX-512 development machine in one run, ns per sample (lower is better; runs vary by about
-//! 20%):
+//! the bench's docs for what each line does). [`Noise::render`] takes the region's rows in
+//! bands; rows in the same cells share a table of each cell's feature point, hashed once, and
+//! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
+//! with the per-point path's bits; the per-point column is the same render at twice the
+//! spacing, where every sample hashes its own cells as a shader does. Measured on the 2-core
+//! AVX-512 development machine in one run (with glibc's mmap threshold fixed, as the bench's
+//! docs describe, so that runs repeat), ns per sample (lower is better):
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 3.8 | 4.8 | 10.1 | 4.2 | 4.8 | 42.2 | 38.4 |
-//! | 2D F2, 1024^2 | 10.6 | 11.7 | 17.5 | 10.0 | 5.9 | - | 39.1 |
-//! | 3D F1, 128^3 | 35.8 | 39.4 | 70.2 | 21.3 | 17.0 | 80.5 | 127.6 |
-//! | 3D F2, 128^3 | 49.4 | 68.5 | 88.5 | 31.9 | 17.3 | - | 130.5 |
+//! | 2D F1, 1024^2 | 1.87 | 3.51 | 8.73 | 0.99 | 3.59 | 63.0 | 33.1 |
+//! | 2D F2, 1024^2 | 3.96 | 6.08 | 11.5 | 2.02 | 4.79 | - | 33.3 |
+//! | 3D F1, 128^3 | 8.06 | 16.1 | 60.6 | 4.17 | 13.2 | 137.5 | 104.4 |
+//! | 3D F2, 128^3 | 30.9 | 39.3 | 85.2 | 15.6 | 15.1 | - | 100.8 |
 //!
-//! As ratios, one thread against one thread: 2D F1 at 1.3x the speed of simdnoise, 11x that of
-//! noise-rs and 10x that of fastnoise-lite; 3D F1 at 0.47x simdnoise, 2.2x noise-rs and 3.6x
-//! fastnoise-lite. (simdnoise keeps its points on circles, needs no exact search and returns
-//! squared F1 and no ids.) The tables make rendering 1.7x to 2.7x the per-point path. The
-//! exact search costs 1.1x to 1.4x the `3^d` search. Two threads give 1.7x to 1.9x one, but a
-//! render that allocates its 8 MB output afresh can spend half its time in page faults,
-//! depending on the allocator's state (in the run above 2D gave 1.1x; the next run, 1.9x, 1.9 ns
-//! a sample). [`Noise::render_into`] reuses a [`Field`]'s buffers, as an animation would: 2.05x
-//! in 2D and 1.78x in 3D.
+//! As ratios, one thread against one thread: 2D F1 at 1.9x the speed of simdnoise, 34x that of
+//! noise-rs and 18x that of fastnoise-lite; 3D F1 at 1.6x simdnoise, 17x noise-rs and 13x
+//! fastnoise-lite; 2D F2 at 1.2x simdnoise; 3D F2 at 0.49x simdnoise and 3.3x fastnoise-lite.
+//! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
+//! and no ids.) The tables make rendering 2.8x to 7.5x the per-point path. The exact search
+//! costs 1.3x (3D F2) to 2.0x (3D F1) the `3^d` search: where any lane of a chunk is unsure, the
+//! whole chunk looks at the ring. Two threads give 1.9x to 2.0x one. Without the fixed
+//! threshold, a render that allocates its output afresh can spend much of its time in page
+//! faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
+//! buffers, as an animation would, and runs at the speeds above either way.
 //!
 //! ## Pictures
 //!

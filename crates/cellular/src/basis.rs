@@ -8,7 +8,7 @@
 use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array};
 
 use crate::exact::Plan;
-use crate::hash::{cell_hash, pcg3d, unit};
+use crate::hash::{Near, affine_state, cell_hash, hashed, offset_deltas, pcg3d, unit};
 use crate::metric::Metric;
 use crate::network::{Keyed, Selection};
 
@@ -158,22 +158,41 @@ pub(crate) fn cell_point<R: Real, const D: usize>(
     lat: &Lattice<R, D>,
     c: Tuple<R::U, D>,
 ) -> (Tuple<R::U, D>, Tuple<R, D>, R::U) {
-    let mut c = c;
-    if plan.periodic {
-        // Wrap into [0, period): exact in f32 for |cell| < 2^24.
-        c = Tuple::from_fn(
-            #[inline(always)]
-            |i| {
-                let f = R::from_i32(c.0[i]);
-                let p = lat.period.0[i];
-                (f - p * (f / p).floor()).to_i32()
-            },
-        );
+    let c = wrapped(plan, lat, c);
+    let (u, id) = cell_hash::<R, D>(seeded(lat, c));
+    (c, jittered(lat, u, id), id)
+}
+
+/// Cell `c` wrapped into `[0, period)` on a periodic lattice (exact in f32 for
+/// `|c| < 2^24`), or `c`.
+#[inline(always)]
+fn wrapped<R: Real, const D: usize>(plan: &Plan, lat: &Lattice<R, D>, c: Tuple<R::U, D>) -> Tuple<R::U, D> {
+    if !plan.periodic {
+        return c;
     }
-    let (u, id) = cell_hash::<R, D>(Tuple::from_fn(
+    Tuple::from_fn(
+        #[inline(always)]
+        |i| {
+            let f = R::from_i32(c.0[i]);
+            let p = lat.period.0[i];
+            (f - p * (f / p).floor()).to_i32()
+        },
+    )
+}
+
+/// Cell `c` with the seed's offset added, as the hash takes it.
+#[inline(always)]
+fn seeded<R: Real, const D: usize>(lat: &Lattice<R, D>, c: Tuple<R::U, D>) -> Tuple<R::U, D> {
+    Tuple::from_fn(
         #[inline(always)]
         |i| c.0[i] + lat.seed.0[i],
-    ));
+    )
+}
+
+/// The offset of a cell's feature point from the cell's centre, scaled by the jitter, from the
+/// cell's hashed uniforms `u` and id.
+#[inline(always)]
+fn jittered<R: Real, const D: usize>(lat: &Lattice<R, D>, u: Tuple<R, D>, id: R::U) -> Tuple<R, D> {
     let mut still: Tuple<R, D> = u.map(
         #[inline(always)]
         |x| x - 0.5,
@@ -181,13 +200,9 @@ pub(crate) fn cell_point<R: Real, const D: usize>(
     if let Some(m) = lat.motion {
         still = m.offset(id, still);
     }
-    (
-        c,
-        still.map(
-            #[inline(always)]
-            |s| lat.jitter * s,
-        ),
-        id,
+    still.map(
+        #[inline(always)]
+        |s| lat.jitter * s,
     )
 }
 
@@ -218,19 +233,31 @@ fn placed<R: Real, const D: usize>(
     o: Tuple<R::U, D>,
     of: Tuple<R, D>,
 ) -> (Tuple<R::U, D>, Tuple<R, D>, R::U) {
-    let (c, jittered, id) = cell_point(
-        plan,
-        lat,
-        Tuple::from_fn(
-            #[inline(always)]
-            |i| cell.0[i] + o.0[i],
-        ),
-    );
-    let delta: Tuple<R, D> = Tuple::from_fn(
+    let (c, jittered, id) = cell_point(plan, lat, offset_cell(cell, o));
+    (c, offset_delta(jittered, of, local), id)
+}
+
+/// The cell at offset `o` from `cell` (not yet wrapped).
+#[inline(always)]
+fn offset_cell<U: Uint, const D: usize>(cell: Tuple<U, D>, o: Tuple<U, D>) -> Tuple<U, D> {
+    Tuple::from_fn(
+        #[inline(always)]
+        |i| cell.0[i] + o.0[i],
+    )
+}
+
+/// Feature point minus sample, for a point `jittered` from the centre of the cell at offset
+/// `of` from the sample's cell, and the sample at `local` in its cell.
+#[inline(always)]
+fn offset_delta<R: Real, const D: usize>(
+    jittered: Tuple<R, D>,
+    of: Tuple<R, D>,
+    local: Tuple<R, D>,
+) -> Tuple<R, D> {
+    Tuple::from_fn(
         #[inline(always)]
         |i| delta_along(jittered.0[i], half_past(of.0[i]), local.0[i]),
-    );
-    (c, delta, id)
+    )
 }
 
 /// A cell offset `of` plus one half: where the centre of that cell is, from the sample's cell.
@@ -335,15 +362,25 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
         #[inline(always)]
         |l| (h - l).max(l - (R::one() - h)).max(zero),
     );
-    let mut best = R::splat(f32::INFINITY);
-    for i in 0..D {
-        let l = local.0[i];
-        let across = h + l.min(R::one() - l) + r;
-        let mut v = inside;
-        v.0[i] = across;
-        best = best.min(metric.key(v));
-    }
-    best
+    // The metric chosen once, and each offset built by constant indices: a loop that writes
+    // `v.0[i]` for a variable `i`, with a match on the metric inside, sent LLVM through the
+    // stack and gathers, at more cost than the whole base search.
+    metric.chosen(
+        #[inline(always)]
+        |metric| {
+            let mut best = R::splat(f32::INFINITY);
+            for i in 0..D {
+                let l = local.0[i];
+                let across = h + l.min(R::one() - l) + r;
+                let v: Tuple<R, D> = Tuple::from_fn(
+                    #[inline(always)]
+                    |a| if a == i { across } else { inside.0[a] },
+                );
+                best = best.min(metric.key(v));
+            }
+            best
+        },
+    )
 }
 
 /// The `K` nearest feature points to the sample at `local` in `cell`, nearest first.
@@ -437,27 +474,31 @@ fn base_candidates<R: Real, const D: usize, const N: usize>(
     tag: impl Fn([i32; D], R::U) -> R::U,
 ) -> Tuple<Candidate<R>, N> {
     assert!(N == plan.base_cells(), "N is the plan's block size");
-    let r0 = block_radius(D, N);
-    let offsets: [[i32; D]; N] = array(
+    let offsets: [[i32; D]; N] = const { block_offsets::<D, N>() };
+    // Off a periodic lattice (where cells wrap, and the hash is not affine in the offset), the
+    // cells share the affine part of their hashes.
+    let near = (!plan.periodic).then(
         #[inline(always)]
-        |n| block_offset::<D>(n, r0),
+        || Near::<R::U, D>::new(seeded(lat, cell)),
     );
-    // Every delta first, then every key, so the metric is chosen once, not per cell.
-    let placed: [(Tuple<R, D>, R::U); N] = array(
+    let deltas: [[u32; 4]; N] = const { offset_deltas::<D, N>(&block_offsets::<D, N>()) };
+    // Each cell's candidate made in one step: arrays of deltas between steps are copied when
+    // LLVM does not unroll the loop. (The match on the metric stays in the loop: lifted out,
+    // it would compile the whole loop, hash and all, once per metric.)
+    Tuple::from_fn(
         #[inline(always)]
         |n| {
             let (o, of) = offset_tuples(offsets[n]);
-            let (_, delta, id) = placed(plan, lat, cell, local, o, of);
-            (delta, id)
+            // Only the hash's affine part differs between the two: the rest is written (and
+            // compiled) once.
+            let state = match near {
+                Some(near) => near.at(deltas[n]),
+                None => affine_state(seeded(lat, wrapped(plan, lat, offset_cell(cell, o)))),
+            };
+            let (u, id) = hashed::<R, D>(state);
+            let delta = offset_delta(jittered(lat, u, id), of, local);
+            Candidate { key: plan.metric.key(delta), tag: tag(offsets[n], id) }
         },
-    );
-    let keys: [R; N] = plan.metric.keys(&array::<Tuple<R, D>, N>(
-        #[inline(always)]
-        |n| placed[n].0,
-    ));
-    Tuple::from_fn(
-        #[inline(always)]
-        |n| Candidate { key: keys[n], tag: tag(offsets[n], placed[n].1) },
     )
 }
 
@@ -507,18 +548,30 @@ pub(crate) const fn block_radius(d: usize, n: usize) -> i32 {
 }
 
 /// The `n`-th offset of the `(2r+1)^D` block, first axis fastest.
-#[inline(always)]
-pub(crate) fn block_offset<const D: usize>(n: usize, r: i32) -> [i32; D] {
+pub(crate) const fn block_offset<const D: usize>(n: usize, r: i32) -> [i32; D] {
     let w = (2 * r + 1) as usize;
     let mut rest = n;
-    array(
-        #[inline(always)]
-        |_| {
-            let o = (rest % w) as i32 - r;
-            rest /= w;
-            o
-        },
-    )
+    let mut o = [0; D];
+    let mut a = 0;
+    while a < D {
+        o[a] = (rest % w) as i32 - r;
+        rest /= w;
+        a += 1;
+    }
+    o
+}
+
+/// Every offset of the base block of `N` cells, in [`block_offset`]'s order: a constant, so
+/// that kernels do not compute it per sample.
+pub(crate) const fn block_offsets<const D: usize, const N: usize>() -> [[i32; D]; N] {
+    let r = block_radius(D, N);
+    let mut out = [[0; D]; N];
+    let mut n = 0;
+    while n < N {
+        out[n] = block_offset::<D>(n, r);
+        n += 1;
+    }
+    out
 }
 
 /// Splits a float position into cell (two's-complement bits) and local offset in `[0, 1)`.

@@ -54,23 +54,25 @@
 //! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
 //! with the per-point path's bits; the per-point column is the same render at twice the
 //! spacing, where every sample hashes its own cells as a shader does. Measured on the 2-core
-//! AVX-512 development machine in one run (with glibc's mmap threshold fixed, as the bench's
-//! docs describe, so that runs repeat), ns per sample (lower is better):
+//! AVX-512 development machine (with glibc's mmap threshold fixed, as the bench's docs
+//! describe, so that runs repeat), ns per sample (lower is better); the one-thread columns are
+//! from one run, the two-thread and peer columns from an earlier run on the same machine:
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.87 | 3.51 | 8.73 | 0.99 | 3.59 | 63.0 | 33.1 |
-//! | 2D F2, 1024^2 | 3.96 | 6.08 | 11.5 | 2.02 | 4.79 | - | 33.3 |
-//! | 3D F1, 128^3 | 8.06 | 16.1 | 60.6 | 4.17 | 13.2 | 137.5 | 104.4 |
-//! | 3D F2, 128^3 | 30.9 | 39.3 | 85.2 | 15.6 | 15.1 | - | 100.8 |
+//! | 2D F1, 1024^2 | 1.81 | 2.19 | 5.92 | 0.99 | 3.59 | 63.0 | 33.1 |
+//! | 2D F2, 1024^2 | 4.08 | 6.08 | 8.78 | 2.02 | 4.79 | - | 33.3 |
+//! | 3D F1, 128^3 | 6.21 | 11.2 | 23.0 | 4.17 | 13.2 | 137.5 | 104.4 |
+//! | 3D F2, 128^3 | 30.9 | 36.6 | 46.2 | 15.6 | 15.1 | - | 100.8 |
 //!
-//! As ratios, one thread against one thread: 2D F1 at 1.9x the speed of simdnoise, 34x that of
-//! noise-rs and 18x that of fastnoise-lite; 3D F1 at 1.6x simdnoise, 17x noise-rs and 13x
+//! As ratios, one thread against one thread: 2D F1 at 2.0x the speed of simdnoise, 35x that of
+//! noise-rs and 18x that of fastnoise-lite; 3D F1 at 2.1x simdnoise, 22x noise-rs and 17x
 //! fastnoise-lite; 2D F2 at 1.2x simdnoise; 3D F2 at 0.49x simdnoise and 3.3x fastnoise-lite.
 //! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
-//! and no ids.) The tables make rendering 2.8x to 7.5x the per-point path. The exact search
-//! costs 1.3x (3D F2) to 2.0x (3D F1) the `3^d` search: where any lane of a chunk is unsure, the
-//! whole chunk looks at the ring. Two threads give 1.9x to 2.0x one. Without the fixed
+//! and no ids.) The tables make rendering 1.5x to 3.7x the per-point path, whose cells share
+//! the affine part of their hashes (the `hash` module's `Near`). The exact search costs 1.2x
+//! (3D F2) to 1.8x (3D F1) the `3^d` search: where any lane of a chunk is unsure, the whole
+//! chunk looks at the ring. Two threads give 1.9x to 2.0x one. Without the fixed
 //! threshold, a render that allocates its output afresh can spend much of its time in page
 //! faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.

@@ -5,7 +5,7 @@
 //! into distances. Every metric is at least as large as the largest absolute component of the
 //! offset, which is what the exact search's bound relies on.
 
-use worley_shade::{Real, Tuple, array};
+use worley_shade::{Real, Tuple};
 
 /// A distance metric for the basis functions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,11 +49,13 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn rest_key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
-        (2..D).fold(
-            self.share(d.0[1]),
-            #[inline(always)]
-            |acc, a| self.join(acc, self.share(d.0[a])),
-        )
+        // A plain loop, not `Iterator::fold`: LLVM may leave a fold out of line, compiled
+        // without the dispatched kernel's wide vectors.
+        let mut acc = self.share(d.0[1]);
+        for a in 2..D {
+            acc = self.join(acc, self.share(d.0[a]));
+        }
+        acc
     }
 
     /// The key of an offset whose axis 0 is `d0` and whose other axes make `rest`
@@ -94,22 +96,6 @@ impl Metric {
             Metric::Chebyshev => f(Metric::Chebyshev),
             Metric::Minkowski(p) => f(Metric::Minkowski(p)),
         }
-    }
-
-    /// The keys of `N` offsets, the metric chosen once for all of them rather than per
-    /// offset; each is exactly [`Metric::key`] of its offset.
-    #[inline(always)]
-    #[must_use]
-    pub fn keys<R: Real, const D: usize, const N: usize>(self, d: &[Tuple<R, D>; N]) -> [R; N] {
-        self.chosen(
-            #[inline(always)]
-            |m| {
-                array(
-                    #[inline(always)]
-                    |n| m.key(d[n]),
-                )
-            },
-        )
     }
 
     /// The distance whose key is `key`.
@@ -175,11 +161,10 @@ impl Metric {
             ),
             Metric::Chebyshev => {
                 let a = d.abs();
-                let m = (1..D).fold(
-                    a.0[0],
-                    #[inline(always)]
-                    |m, i| m.max(a.0[i]),
-                );
+                let mut m = a.0[0];
+                for i in 1..D {
+                    m = m.max(a.0[i]);
+                }
                 // The first axis that attains the maximum.
                 let mut taken = R::zero();
                 Tuple::from_fn(

@@ -24,8 +24,8 @@ use worley_shade::lanes::LANES;
 use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatch, dispatch_wide};
 
 use crate::basis::{
-    Candidate, Lattice, block_offset, block_radius, cell_point, delta_along, distances_ids, half_past,
-    nearest_ids, select,
+    Candidate, Lattice, block_offset, block_offsets, block_radius, cell_point, delta_along, distances_ids,
+    half_past, nearest_ids, select,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
@@ -80,6 +80,40 @@ pub(crate) fn run_band<const D: usize, const N: usize, const K: usize>(band: Ban
     dispatch(PointBand::<D, N, K>(band));
 }
 
+/// Where sample `i + j` of a row lies along axis 0, counted from the row's first cell: the one
+/// formula the renderer places samples by, in scalar arithmetic. Lane `j` of
+/// [`positions`]`(i)` has the same bits (`i + j` is below 2^24, so the sum is exact either way).
+#[inline(always)]
+fn position(x0: f32, spacing: f32, i: usize, j: usize) -> f32 {
+    (i as f32 + j as f32) * spacing + x0
+}
+
+/// The positions of samples `i..i + 16` of a row, lane `j` at [`position`]`(i, j)`.
+#[inline(always)]
+fn positions(x0: f32, spacing: f32, i: usize) -> F32x16 {
+    F32x16::ramp(i as f32) * spacing + x0
+}
+
+/// A chunk's cells and local offsets: along axis 0 `cell0` and `local0`, along the other axes
+/// the row's at `place`.
+#[inline(always)]
+fn lanes_at<const D: usize>(
+    place: &Place,
+    cell0: U32x16,
+    local0: F32x16,
+) -> (Tuple<U32x16, D>, Tuple<F32x16, D>) {
+    (
+        Tuple::from_fn(
+            #[inline(always)]
+            |a| if a == 0 { cell0 } else { U32x16::splat(place.cell[a] as u32) },
+        ),
+        Tuple::from_fn(
+            #[inline(always)]
+            |a| if a == 0 { local0 } else { F32x16::splat(place.local[a]) },
+        ),
+    )
+}
+
 /// The lanes of chunk `i` of a row at `place`: their cells (axis 0 varying) and local offsets.
 #[inline(always)]
 fn chunk<const D: usize>(
@@ -87,19 +121,9 @@ fn chunk<const D: usize>(
     place: &Place,
     i: usize,
 ) -> (Tuple<U32x16, D>, Tuple<F32x16, D>) {
-    let q = F32x16::ramp(i as f32) * spacing + x0.1;
+    let q = positions(x0.1, spacing, i);
     let fl = q.floor();
-    let cx = U32x16::splat(x0.0 as u32) + fl.to_i32();
-    (
-        Tuple::from_fn(
-            #[inline(always)]
-            |a| if a == 0 { cx } else { U32x16::splat(place.cell[a] as u32) },
-        ),
-        Tuple::from_fn(
-            #[inline(always)]
-            |a| if a == 0 { q - fl } else { F32x16::splat(place.local[a]) },
-        ),
-    )
+    lanes_at(place, U32x16::splat(x0.0 as u32) + fl.to_i32(), q - fl)
 }
 
 /// A band rendered point by point: the per-point search on each chunk.
@@ -171,8 +195,7 @@ fn cell_chunk<const D: usize>(
     i: usize,
     n: usize,
 ) -> (Tuple<U32x16, D>, Tuple<F32x16, D>, usize) {
-    // Lane j's position, as `F32x16::ramp(i) * spacing + x0.1` computes it.
-    let at = |j: usize| (i as f32 + j as f32) * spacing + x0.1;
+    let at = |j: usize| position(x0.1, spacing, i, j);
     let floor = at(0).floor();
     let next = floor + 1.0;
     // The first lane in the next cell: estimated, then made exact.
@@ -183,20 +206,11 @@ fn cell_chunk<const D: usize>(
     while m < LANES && at(m) < next {
         m += 1;
     }
-    let q = F32x16::ramp(i as f32) * spacing + x0.1;
+    let q = positions(x0.1, spacing, i);
     let local = F32x16::select(q.lt(F32x16::splat(next)), q - floor, F32x16::splat(at(0) - floor));
     let cell = (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(floor).0);
-    (
-        Tuple::from_fn(
-            #[inline(always)]
-            |a| U32x16::splat(if a == 0 { cell } else { place.cell[a] as u32 }),
-        ),
-        Tuple::from_fn(
-            #[inline(always)]
-            |a| if a == 0 { local } else { F32x16::splat(place.local[a]) },
-        ),
-        m.min(n - i),
-    )
+    let (c, l) = lanes_at(place, U32x16::splat(cell), local);
+    (c, l, m.min(n - i))
 }
 
 /// Writes the first `m` lanes of `found` as samples `i..i + m`.
@@ -238,13 +252,9 @@ fn put<T: Copy>(out: &mut [MaybeUninit<T>], v: &[T]) {
 }
 
 /// The cells along axis 0 of the first and last of the row's `n` samples.
-/// (Computed as the lanes compute them.)
 fn row_cells(x0: (i32, f32), spacing: f32, n: usize) -> (u32, u32) {
-    let cell = |i: usize| {
-        let start = i / LANES * LANES;
-        let q = F32x16::ramp(start as f32) * spacing + x0.1;
-        (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(q.0[i - start].floor()).0)
-    };
+    let cell =
+        |i: usize| (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(position(x0.1, spacing, i, 0).floor()).0);
     (cell(0), cell(n - 1))
 }
 
@@ -281,12 +291,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// `cells.0` to `cells.1`.
     #[inline(always)]
     fn new(radius: u32, (first, last): (u32, u32)) -> Self {
-        let r0 = block_radius(D, N);
-        let radius = (radius as i32).max(r0);
-        let offsets: [[i32; D]; N] = array(
-            #[inline(always)]
-            |n| block_offset::<D>(n, r0),
-        );
+        let radius = (radius as i32).max(block_radius(D, N));
+        let offsets = const { block_offsets::<D, N>() };
         let entries = last.wrapping_sub(first) as usize + 1 + 2 * radius as usize;
         let width = entries.div_ceil(LANES) * LANES;
         let lines = (2 * radius as usize + 1).pow(D as u32 - 1);
@@ -405,20 +411,18 @@ impl<const D: usize, const N: usize> Table<D, N> {
     ) -> [(F32x16, U32x16); K] {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
-        let keys: [F32x16; N] = plan.metric.chosen(
+        let cands: Tuple<Candidate<F32x16>, N> = plan.metric.chosen(
             #[inline(always)]
             |metric| {
-                array(
+                Tuple::from_fn(
                     #[inline(always)]
                     |n| {
-                        self.key(metric, at + self.offset_at[n], self.half[n], at + self.id_at[n], local.0[0])
+                        let id_at = at + self.id_at[n];
+                        let key = self.key(metric, at + self.offset_at[n], self.half[n], id_at, local.0[0]);
+                        Candidate::new(key, U32x16::splat(self.ids[id_at]))
                     },
                 )
             },
-        );
-        let cands: Tuple<Candidate<F32x16>, N> = Tuple::from_fn(
-            #[inline(always)]
-            |n| Candidate::new(keys[n], U32x16::splat(self.ids[at + self.id_at[n]])),
         );
         let best = select::<F32x16, D, N, K>(
             plan,
@@ -434,5 +438,54 @@ impl<const D: usize, const N: usize> Table<D, N> {
             },
         );
         distances_ids(plan.metric, &best)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scalar_and_lane_positions_agree_bit_for_bit() {
+        for &(x0, spacing) in &[(0.0f32, 1.0 / 16.0), (0.37, 0.013), (0.999_999, 1.0 / 3.0), (0.5, 0.07)] {
+            for i in [0usize, 1, 15, 16, 17, 1000, 65_521, (1 << 20) - 16] {
+                let lanes = positions(x0, spacing, i);
+                for j in 0..LANES {
+                    assert_eq!(
+                        lanes.0[j].to_bits(),
+                        position(x0, spacing, i, j).to_bits(),
+                        "{x0} {spacing} {i} {j}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn cell_chunks_hold_the_samples_of_one_cell() {
+        let place = Place { cell: [0, 3, -2, 0], local: [0.0, 0.25, 0.75, 0.0] };
+        for &(x0, spacing) in &[((-3, 0.9f32), 1.0 / 16.0), ((7, 0.01), 0.011), ((0, 0.5), 0.062_5)] {
+            let n = 300;
+            let mut i = 0;
+            while i < n {
+                let (c, l, m) = cell_chunk::<2>((x0, spacing), &place, i, n);
+                let (pc, pl) = chunk::<2>((x0, spacing), &place, i);
+                assert!((1..=LANES).contains(&m));
+                for j in 0..LANES {
+                    // Lanes in lane 0's cell are the per-point lanes; past the cell, lane 0 again.
+                    let same = pc.0[0].0[j] == pc.0[0].0[0];
+                    assert!(j >= m || same, "{i} {j}");
+                    let k = if same { j } else { 0 };
+                    assert_eq!(c.0[0].0[j], pc.0[0].0[k], "{i} {j}");
+                    assert_eq!(l.0[0].0[j].to_bits(), pl.0[0].0[k].to_bits(), "{i} {j}");
+                    assert_eq!((c.0[1].0[j], l.0[1].0[j]), (3, 0.25));
+                }
+                // The chunk ends where the cell does (or at 16 samples, or the row's end).
+                if m < LANES && i + m < n {
+                    assert_ne!(pc.0[0].0[m], pc.0[0].0[0], "{i} {m}");
+                }
+                i += m;
+            }
+        }
     }
 }

@@ -129,7 +129,11 @@ impl M32x16 {
     #[inline(always)]
     #[must_use]
     pub fn any(self) -> bool {
-        self.0.iter().fold(0, |acc, &m| acc | m) != 0
+        let mut acc = 0;
+        for m in self.0 {
+            acc |= m;
+        }
+        acc != 0
     }
     /// Whether lane `i` is set.
     #[inline(always)]

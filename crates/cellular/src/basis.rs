@@ -8,7 +8,7 @@
 use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array};
 
 use crate::exact::Plan;
-use crate::hash::{Near, affine_state, cell_hash, hashed, offset_deltas, pcg3d, unit};
+use crate::hash::{Near, affine_state, hashed, offset_deltas, pcg3d, unit};
 use crate::metric::Metric;
 use crate::network::{Keyed, Selection};
 
@@ -158,9 +158,22 @@ pub(crate) fn cell_point<R: Real, const D: usize>(
     lat: &Lattice<R, D>,
     c: Tuple<R::U, D>,
 ) -> (Tuple<R::U, D>, Tuple<R, D>, R::U) {
-    let c = wrapped(plan, lat, c);
-    let (u, id) = cell_hash::<R, D>(seeded(lat, c));
+    let (c, state) = cell_state(plan, lat, c);
+    let (u, id) = hashed::<R, D>(state);
     (c, jittered(lat, u, id), id)
+}
+
+/// The cell with coordinates `c` (not yet wrapped), wrapped into `[0, period)` on a periodic
+/// lattice, and its hash's [`affine_state`] (seed included): where [`cell_point`] and the
+/// per-point search's periodic cells start.
+#[inline(always)]
+fn cell_state<R: Real, const D: usize>(
+    plan: &Plan,
+    lat: &Lattice<R, D>,
+    c: Tuple<R::U, D>,
+) -> (Tuple<R::U, D>, [R::U; 4]) {
+    let c = wrapped(plan, lat, c);
+    (c, affine_state(seeded(lat, c)))
 }
 
 /// Cell `c` wrapped into `[0, period)` on a periodic lattice (exact in f32 for
@@ -254,9 +267,20 @@ fn offset_delta<R: Real, const D: usize>(
     of: Tuple<R, D>,
     local: Tuple<R, D>,
 ) -> Tuple<R, D> {
+    centred_delta(jittered, of.map(half_past), local)
+}
+
+/// Feature point minus sample, for a point `jittered` from the centre of its cell, that
+/// centre at `centre` from the sample's cell, and the sample at `local` in its cell.
+#[inline(always)]
+fn centred_delta<R: Real, const D: usize>(
+    jittered: Tuple<R, D>,
+    centre: Tuple<R, D>,
+    local: Tuple<R, D>,
+) -> Tuple<R, D> {
     Tuple::from_fn(
         #[inline(always)]
-        |i| delta_along(jittered.0[i], half_past(of.0[i]), local.0[i]),
+        |i| delta_along(jittered.0[i], centre.0[i], local.0[i]),
     )
 }
 
@@ -482,21 +506,25 @@ fn base_candidates<R: Real, const D: usize, const N: usize>(
         || Near::<R::U, D>::new(seeded(lat, cell)),
     );
     let deltas: [[u32; 4]; N] = const { offset_deltas::<D, N>(&block_offsets::<D, N>()) };
+    let centres: [[f32; D]; N] = const { block_centres::<D, N>() };
     // Each cell's candidate made in one step: arrays of deltas between steps are copied when
     // LLVM does not unroll the loop. (The match on the metric stays in the loop: lifted out,
     // it would compile the whole loop, hash and all, once per metric.)
     Tuple::from_fn(
         #[inline(always)]
         |n| {
-            let (o, of) = offset_tuples(offsets[n]);
             // Only the hash's affine part differs between the two: the rest is written (and
             // compiled) once.
             let state = match near {
                 Some(near) => near.at(deltas[n]),
-                None => affine_state(seeded(lat, wrapped(plan, lat, offset_cell(cell, o)))),
+                None => cell_state(plan, lat, offset_cell(cell, offset_tuples::<R, D>(offsets[n]).0)).1,
             };
             let (u, id) = hashed::<R, D>(state);
-            let delta = offset_delta(jittered(lat, u, id), of, local);
+            let centre = Tuple::from_fn(
+                #[inline(always)]
+                |a| R::splat(centres[n][a]),
+            );
+            let delta = centred_delta(jittered(lat, u, id), centre, local);
             Candidate { key: plan.metric.key(delta), tag: tag(offsets[n], id) }
         },
     )
@@ -574,6 +602,23 @@ pub(crate) const fn block_offsets<const D: usize, const N: usize>() -> [[i32; D]
     out
 }
 
+/// The centres of the base block's cells from the sample's cell, [`half_past`] of each offset
+/// of [`block_offsets`] (the same bits: small integers and halves are exact in `f32`).
+const fn block_centres<const D: usize, const N: usize>() -> [[f32; D]; N] {
+    let offsets = block_offsets::<D, N>();
+    let mut out = [[0.0; D]; N];
+    let mut n = 0;
+    while n < N {
+        let mut a = 0;
+        while a < D {
+            out[n][a] = offsets[n][a] as f32 + 0.5;
+            a += 1;
+        }
+        n += 1;
+    }
+    out
+}
+
 /// Splits a float position into cell (two's-complement bits) and local offset in `[0, 1)`.
 #[inline(always)]
 #[must_use]
@@ -586,4 +631,24 @@ pub fn split<R: Real, const D: usize>(p: Tuple<R, D>) -> (Tuple<R::U, D>, Tuple<
         ),
         p - f,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn block_centres_are_the_offsets_half_past() {
+        fn check<const D: usize, const N: usize>() {
+            for (c, o) in block_centres::<D, N>().iter().zip(&block_offsets::<D, N>()) {
+                for (&c, &o) in c.iter().zip(o) {
+                    assert_eq!(c.to_bits(), half_past(o as f32).to_bits(), "the centre of offset {o}");
+                }
+            }
+        }
+        check::<1, 5>();
+        check::<2, 9>();
+        check::<3, 27>();
+        check::<4, 81>();
+    }
 }

@@ -8,8 +8,9 @@
 //! every sample of the row ([`Metric::rest_key`]). Each chunk of up to 16 samples in one cell
 //! then builds a candidate from two broadcasts (its axis-0 offset and that share) and its lanes'
 //! axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where a
-//! chunk needs them. Tables are made in 1D to 3D with AVX2 or AVX-512, where
-//! they pay for their code.
+//! chunk needs them. Every row of a band is cut into the same chunks, so the chunks' cells and
+//! lanes along axis 0 are found once per band ([`row_chunks`]). Tables are made in 1D to 3D
+//! with AVX2 or AVX-512, where they pay for their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
@@ -164,6 +165,8 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
         let n = band.row_len::<K>();
         let mut table = Table::<D, N>::new(plan.exact_radius, row_cells(band.x0, band.spacing, n));
         let mut hashed: Option<[i32; 4]> = None;
+        // Every row of the band is cut into the same chunks along axis 0: found once.
+        let chunks = row_chunks((band.x0, band.spacing), n);
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
             if hashed != Some(place.cell) {
@@ -171,46 +174,54 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
                 hashed = Some(place.cell);
             }
             table.measure(plan.metric, place.local);
-            let mut i = 0;
-            while i < n {
-                let (c, l, m) = cell_chunk::<D>((band.x0, band.spacing), place, i, n);
+            for part in &chunks {
+                let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
                 let found = table.nearest::<K>(plan, &lat, c, l);
-                store(&found, i, m, distances, ids);
-                i += m;
+                store(&found, part.start, part.len, distances, ids);
             }
         }
     }
 }
 
-/// The chunk of a row at `place` that starts at sample `i` (of `n`) and holds the samples
-/// in sample `i`'s cell, up to 16: its lanes' cells and local offsets (the lanes past the
-/// chunk repeat lane 0, so they cost no extra search), and its length.
-///
-/// Each lane in the chunk has the bits [`chunk`] gives it; the cell and the count are found
-/// from lane 0 with scalar arithmetic (the samples' positions grow along the lanes).
-#[inline(always)]
-fn cell_chunk<const D: usize>(
-    (x0, spacing): ((i32, f32), f32),
-    place: &Place,
-    i: usize,
-    n: usize,
-) -> (Tuple<U32x16, D>, Tuple<F32x16, D>, usize) {
-    let at = |j: usize| position(x0.1, spacing, i, j);
-    let floor = at(0).floor();
-    let next = floor + 1.0;
-    // The first lane in the next cell: estimated, then made exact.
-    let mut m = (((next - x0.1) / spacing).ceil() - i as f32).clamp(1.0, LANES as f32) as usize;
-    while m > 1 && at(m - 1) >= next {
-        m -= 1;
+/// A run of up to 16 samples of a row in one cell along axis 0, as [`row_chunks`] cuts rows.
+#[derive(Clone, Copy, Debug)]
+struct CellChunk {
+    /// The first sample's index in the row.
+    start: usize,
+    /// How many samples (lanes past the cell repeat lane 0, so they cost no extra search).
+    len: usize,
+    /// The samples' cell along axis 0.
+    cell: u32,
+    /// The lanes' local offsets along axis 0.
+    local0: F32x16,
+}
+
+/// The chunks of a row of `n` samples along axis 0, each in one cell (the same for every row
+/// of a region): each lane has the cell and local offset [`chunk`] gives it; the cells and
+/// counts are found from the first lane with scalar arithmetic (positions grow along a row).
+fn row_chunks((x0, spacing): ((i32, f32), f32), n: usize) -> Vec<CellChunk> {
+    let mut chunks = Vec::new();
+    let mut i = 0;
+    while i < n {
+        let at = |j: usize| position(x0.1, spacing, i, j);
+        let floor = at(0).floor();
+        let next = floor + 1.0;
+        // The first lane in the next cell: estimated, then made exact.
+        let mut m = (((next - x0.1) / spacing).ceil() - i as f32).clamp(1.0, LANES as f32) as usize;
+        while m > 1 && at(m - 1) >= next {
+            m -= 1;
+        }
+        while m < LANES && at(m) < next {
+            m += 1;
+        }
+        let q = positions(x0.1, spacing, i);
+        let local0 = F32x16::select(q.lt(F32x16::splat(next)), q - floor, F32x16::splat(at(0) - floor));
+        let cell = (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(floor).0);
+        let len = m.min(n - i);
+        chunks.push(CellChunk { start: i, len, cell, local0 });
+        i += len;
     }
-    while m < LANES && at(m) < next {
-        m += 1;
-    }
-    let q = positions(x0.1, spacing, i);
-    let local = F32x16::select(q.lt(F32x16::splat(next)), q - floor, F32x16::splat(at(0) - floor));
-    let cell = (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(floor).0);
-    let (c, l) = lanes_at(place, U32x16::splat(cell), local);
-    (c, l, m.min(n - i))
+    chunks
 }
 
 /// Writes the first `m` lanes of `found` as samples `i..i + m`.
@@ -466,9 +477,11 @@ mod tests {
         let place = Place { cell: [0, 3, -2, 0], local: [0.0, 0.25, 0.75, 0.0] };
         for &(x0, spacing) in &[((-3, 0.9f32), 1.0 / 16.0), ((7, 0.01), 0.011), ((0, 0.5), 0.062_5)] {
             let n = 300;
+            let chunks = row_chunks((x0, spacing), n);
             let mut i = 0;
-            while i < n {
-                let (c, l, m) = cell_chunk::<2>((x0, spacing), &place, i, n);
+            for ch in &chunks {
+                assert_eq!(ch.start, i, "chunks follow each other");
+                let m = ch.len;
                 let (pc, pl) = chunk::<2>((x0, spacing), &place, i);
                 assert!((1..=LANES).contains(&m));
                 for j in 0..LANES {
@@ -476,9 +489,8 @@ mod tests {
                     let same = pc.0[0].0[j] == pc.0[0].0[0];
                     assert!(j >= m || same, "{i} {j}");
                     let k = if same { j } else { 0 };
-                    assert_eq!(c.0[0].0[j], pc.0[0].0[k], "{i} {j}");
-                    assert_eq!(l.0[0].0[j].to_bits(), pl.0[0].0[k].to_bits(), "{i} {j}");
-                    assert_eq!((c.0[1].0[j], l.0[1].0[j]), (3, 0.25));
+                    assert_eq!(ch.cell, pc.0[0].0[k], "{i} {j}");
+                    assert_eq!(ch.local0.0[j].to_bits(), pl.0[0].0[k].to_bits(), "{i} {j}");
                 }
                 // The chunk ends where the cell does (or at 16 samples, or the row's end).
                 if m < LANES && i + m < n {
@@ -486,6 +498,7 @@ mod tests {
                 }
                 i += m;
             }
+            assert_eq!(i, n, "the chunks cover the row");
         }
     }
 }

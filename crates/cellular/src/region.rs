@@ -491,6 +491,9 @@ mod tests {
                     let k = if same { j } else { 0 };
                     assert_eq!(ch.cell, pc.0[0].0[k], "{i} {j}");
                     assert_eq!(ch.local0.0[j].to_bits(), pl.0[0].0[k].to_bits(), "{i} {j}");
+                    // The other axes are the row's, as the renderer lays the chunk out.
+                    let (c, l) = lanes_at::<2>(&place, U32x16::splat(ch.cell), ch.local0);
+                    assert_eq!((c.0[1].0[j], l.0[1].0[j]), (3, 0.25));
                 }
                 // The chunk ends where the cell does (or at 16 samples, or the row's end).
                 if m < LANES && i + m < n {

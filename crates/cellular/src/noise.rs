@@ -10,7 +10,7 @@ use crate::basis::{Lattice, nearest};
 use crate::exact::{Plan, Search};
 use crate::hash::seed_offset;
 use crate::metric::Metric;
-use crate::region::{Band, Place, run_band};
+use crate::region::{Band, Place, row_chunks, run_band};
 
 /// Rows per task of [`Noise::render_into`]: enough for rows in one cell to share their
 /// feature points, few enough to keep both cores busy on small regions.
@@ -463,15 +463,25 @@ impl Noise {
                 place
             })
             .collect();
-        // Bands of rows write the buffers in parallel (no serial zeroing first); rows of a
-        // band that share their cells share their feature points.
+        // Every row is cut into the same chunks along axis 0. Bands of rows write the buffers
+        // in parallel (no serial zeroing first); rows of a band that share their cells share
+        // their feature points.
+        let chunks = row_chunks(axes[0], sp, row);
         let band = row * k * BAND_ROWS;
         distances.spare_capacity_mut()[..total]
             .par_chunks_mut(band)
             .zip(ids.spare_capacity_mut()[..total].par_chunks_mut(band))
             .zip(places.par_chunks(BAND_ROWS))
             .for_each(|((d, id), rows)| {
-                let band = Band { noise: self, x0: axes[0], spacing: sp, rows, distances: d, ids: id };
+                let band = Band {
+                    noise: self,
+                    x0: axes[0],
+                    spacing: sp,
+                    rows,
+                    chunks: &chunks,
+                    distances: d,
+                    ids: id,
+                };
                 by_shape!(self.config.dims, k, run_band(band))
             });
         // SAFETY: the chunks cover the first `total` elements of both buffers, and the row

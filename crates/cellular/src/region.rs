@@ -8,8 +8,8 @@
 //! every sample of the row ([`Metric::rest_key`]). Each chunk of up to 16 samples in one cell
 //! then builds a candidate from two broadcasts (its axis-0 offset and that share) and its lanes'
 //! axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where a
-//! chunk needs them. Every row of a band is cut into the same chunks, so the chunks' cells and
-//! lanes along axis 0 are found once per band ([`row_chunks`]). Tables are made in 1D to 3D
+//! chunk needs them. Every row of a region is cut into the same chunks, so the chunks' cells and
+//! lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made in 1D to 3D
 //! with AVX2 or AVX-512, where they pay for their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
@@ -52,6 +52,9 @@ pub(crate) struct Band<'a> {
     pub(crate) spacing: f32,
     /// Where each row lies along the other axes.
     pub(crate) rows: &'a [Place],
+    /// The chunks every row is cut into along axis 0 ([`row_chunks`]): the same for every row
+    /// of a region, so found once per render.
+    pub(crate) chunks: &'a [CellChunk],
     /// Where the rows' distances go; every one is written.
     pub(crate) distances: &'a mut [MaybeUninit<f32>],
     /// Where the rows' ids go; every one is written.
@@ -165,8 +168,6 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
         let n = band.row_len::<K>();
         let mut table = Table::<D, N>::new(plan.exact_radius, row_cells(band.x0, band.spacing, n));
         let mut hashed: Option<[i32; 4]> = None;
-        // Every row of the band is cut into the same chunks along axis 0: found once.
-        let chunks = row_chunks((band.x0, band.spacing), n);
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
             if hashed != Some(place.cell) {
@@ -174,7 +175,7 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
                 hashed = Some(place.cell);
             }
             table.measure(plan.metric, place.local);
-            for part in &chunks {
+            for part in band.chunks {
                 let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
                 let found = table.nearest::<K>(plan, &lat, c, l);
                 store(&found, part.start, part.len, distances, ids);
@@ -185,7 +186,7 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
 
 /// A run of up to 16 samples of a row in one cell along axis 0, as [`row_chunks`] cuts rows.
 #[derive(Clone, Copy, Debug)]
-struct CellChunk {
+pub(crate) struct CellChunk {
     /// The first sample's index in the row.
     start: usize,
     /// How many samples (lanes past the cell repeat lane 0, so they cost no extra search).
@@ -199,7 +200,7 @@ struct CellChunk {
 /// The chunks of a row of `n` samples along axis 0, each in one cell (the same for every row
 /// of a region): each lane has the cell and local offset [`chunk`] gives it; the cells and
 /// counts are found from the first lane with scalar arithmetic (positions grow along a row).
-fn row_chunks((x0, spacing): ((i32, f32), f32), n: usize) -> Vec<CellChunk> {
+pub(crate) fn row_chunks(x0: (i32, f32), spacing: f32, n: usize) -> Vec<CellChunk> {
     let mut chunks = Vec::new();
     let mut i = 0;
     while i < n {
@@ -477,7 +478,7 @@ mod tests {
         let place = Place { cell: [0, 3, -2, 0], local: [0.0, 0.25, 0.75, 0.0] };
         for &(x0, spacing) in &[((-3, 0.9f32), 1.0 / 16.0), ((7, 0.01), 0.011), ((0, 0.5), 0.062_5)] {
             let n = 300;
-            let chunks = row_chunks((x0, spacing), n);
+            let chunks = row_chunks(x0, spacing, n);
             let mut i = 0;
             for ch in &chunks {
                 assert_eq!(ch.start, i, "chunks follow each other");

@@ -396,33 +396,6 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
     )
 }
 
-/// A key no nearer than that of any point in the ring's cells on `side` of the `(2r+1)^D`
-/// block around the sample's cell (see [`crate::exact`]): per axis the gap to the nearest box
-/// on that side, the metric of those gaps, lowered by a few units in the last place so that
-/// rounding in the candidates' keys cannot pass below it.
-#[inline(always)]
-fn side_key<R: Real, const D: usize>(
-    metric: Metric,
-    jitter: R,
-    local: Tuple<R, D>,
-    r: f32,
-    side: [i32; D],
-) -> R {
-    let h = (R::one() - jitter) * 0.5;
-    let gaps: Tuple<R, D> = Tuple::from_fn(
-        #[inline(always)]
-        |a| {
-            let l = local.0[a];
-            match side[a] {
-                0 => (h - l).max(l - (R::one() - h)).max(R::zero()),
-                1 => h + (R::one() - l) + r,
-                _ => h + l + r,
-            }
-        },
-    );
-    metric.key(gaps) * (1.0 - 1.0 / 65536.0)
-}
-
 /// The `K` nearest feature points to the sample at `local` in `cell`, nearest first.
 ///
 /// `N` must be the plan's base block size `(2 r0 + 1)^D`. With an exact plan, samples whose
@@ -566,27 +539,15 @@ pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
     if plan.exact_radius <= plan.base_radius {
         return best;
     }
-    let r = plan.base_radius as f32;
-    let unsure = best[K - 1].key.gt(outside_key(plan.metric, jitter, local, r));
+    let bound = outside_key(plan.metric, jitter, local, plan.base_radius as f32);
+    let unsure = best[K - 1].key.gt(bound);
     R::lazy_select(
         unsure,
         #[inline(always)]
         || {
             let mut wide = best;
-            for side in plan.ring_sides() {
-                let near = side_key(plan.metric, jitter, local, r, side.side::<D>());
-                wide = R::lazy_select(
-                    wide[K - 1].key.gt(near),
-                    #[inline(always)]
-                    || {
-                        let mut w = wide;
-                        for o in side.offsets::<D>() {
-                            w = insert(w, ring(o));
-                        }
-                        w
-                    },
-                    wide,
-                );
+            for o in plan.ring_offsets::<D>() {
+                wide = insert(wide, ring(o));
             }
             wide
         },

@@ -27,16 +27,6 @@
 //! search is exact as it stands and no second look is recorded; otherwise the samples that fail
 //! the per-sample test look at the ring of cells between the base block and radius `R`, in a
 //! lazy region.
-//!
-//! **Per side.** The ring is cut by the side of the block each cell lies on: per axis beyond
-//! the block's low end, within it, or beyond its high end (`3^d - 1` sides; in 3D six faces,
-//! twelve edges, eight corners). The same argument bounds every cell of one side: along an axis
-//! beyond the high end by `r + h + 1 - l_i`, beyond the low end by `r + h + l_i`, within the
-//! block by `e_i`. Inside the lazy region a side's cells are looked at (in a nested region) only
-//! by samples whose `k`-th key so far exceeds that side's bound, a little lowered so that
-//! rounding cannot make it pass a nearer point. A sample that skips a side would not have
-//! changed its result there: a candidate enters the `k` best only with a smaller key than the
-//! `k`-th. A sample near one face of its cell mostly looks at one face of the ring.
 
 use crate::metric::Metric;
 
@@ -68,28 +58,7 @@ pub struct Plan {
     /// Radius that makes the search exact (equal to `base_radius` when nothing more is needed
     /// or the search is [`Search::Paper`]).
     pub exact_radius: u32,
-    ring: Vec<RingSide>,
-}
-
-/// The ring's cells on one side of the base block (see the module docs).
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct RingSide {
-    /// Per axis: -1 beyond the block's low end, 1 beyond its high end, 0 within it.
-    side: [i32; 4],
-    /// The cells' offsets from the sample's cell.
-    offsets: Vec<[i32; 4]>,
-}
-
-impl RingSide {
-    /// The side, per axis.
-    pub(crate) fn side<const D: usize>(&self) -> [i32; D] {
-        worley_shade::array(|i| self.side[i])
-    }
-
-    /// The offsets of this side's cells.
-    pub(crate) fn offsets<const D: usize>(&self) -> impl Iterator<Item = [i32; D]> + '_ {
-        self.offsets.iter().map(|o| worley_shade::array(|i| o[i]))
-    }
+    ring: Vec<[i32; 4]>,
 }
 
 impl Plan {
@@ -115,23 +84,18 @@ impl Plan {
         };
         let (b, e) = (base_radius as i32, exact_radius as i32);
         let w = (2 * e + 1) as usize;
-        let mut ring: Vec<RingSide> = Vec::new();
-        for n in 0..w.pow(dims as u32) {
-            let mut rest = n;
-            let mut o = [0i32; 4];
-            for c in o.iter_mut().take(dims) {
-                *c = (rest % w) as i32 - e;
-                rest /= w;
-            }
-            let side = o.map(|c| if c.abs() > b { c.signum() } else { 0 });
-            if side == [0; 4] {
-                continue;
-            }
-            match ring.iter_mut().find(|r| r.side == side) {
-                Some(r) => r.offsets.push(o),
-                None => ring.push(RingSide { side, offsets: vec![o] }),
-            }
-        }
+        let ring = (0..w.pow(dims as u32))
+            .map(|n| {
+                let mut rest = n;
+                let mut o = [0i32; 4];
+                for c in o.iter_mut().take(dims) {
+                    *c = (rest % w) as i32 - e;
+                    rest /= w;
+                }
+                o
+            })
+            .filter(|o| o.iter().any(|c| c.abs() > b))
+            .collect();
         Plan {
             metric,
             periodic,
@@ -152,12 +116,12 @@ impl Plan {
     /// Number of extra cells the wider search visits.
     #[must_use]
     pub fn ring_cells(&self) -> usize {
-        self.ring.iter().map(|r| r.offsets.len()).sum()
+        self.ring.len()
     }
 
-    /// The wider search's extra cells, side by side of the base block.
-    pub(crate) fn ring_sides(&self) -> &[RingSide] {
-        &self.ring
+    /// The offsets of the wider search's extra cells.
+    pub fn ring_offsets<const D: usize>(&self) -> impl Iterator<Item = [i32; D]> + '_ {
+        self.ring.iter().map(|o| worley_shade::array(|i| o[i]))
     }
 }
 
@@ -211,30 +175,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn ring_sides_hold_each_ring_cell_once_on_its_side() {
-        for (dims, k) in [(1, 4), (2, 4), (3, 2), (4, 1)] {
-            let p = Plan::new(dims, k, Metric::Euclidean, Search::Exact, false, 1.0);
-            let (b, e) = (p.base_radius as i32, p.exact_radius as i32);
-            assert!(e > b, "{dims}D F{k} looks wider");
-            assert_eq!(p.ring_sides().len(), 3usize.pow(dims as u32) - 1, "{dims}D");
-            let mut seen = std::collections::HashSet::new();
-            for r in p.ring_sides() {
-                for o in &r.offsets {
-                    assert!(seen.insert(*o), "{o:?} twice");
-                    for a in 0..4 {
-                        let beyond = o[a].abs() > b;
-                        assert_eq!(r.side[a], if beyond { o[a].signum() } else { 0 }, "{o:?}");
-                        assert!(o[a].abs() <= e && (a < dims || o[a] == 0), "{o:?}");
-                    }
-                }
-            }
-            let w = (2 * e + 1) as usize;
-            let base = (2 * b + 1) as usize;
-            assert_eq!(seen.len(), w.pow(dims as u32) - base.pow(dims as u32), "{dims}D");
-        }
-    }
-
-    #[test]
     fn known_exact_configurations_need_no_second_look() {
         // Small jitter: the 3^d block provably holds the nearest points.
         assert_eq!(Plan::new(2, 1, Metric::Euclidean, Search::Exact, false, 0.5).exact_radius, 1);
@@ -243,10 +183,6 @@ mod tests {
         // Full jitter: a wider look is needed; a 5x5 block is enough in 2D for F1..F4.
         let p = Plan::new(2, 4, Metric::Euclidean, Search::Exact, false, 1.0);
         assert_eq!((p.base_radius, p.exact_radius, p.ring_cells()), (1, 2, 16));
-        // Its ring: four edges of three cells, four corners of one.
-        let mut sizes: Vec<usize> = p.ring_sides().iter().map(|r| r.offsets.len()).collect();
-        sizes.sort_unstable();
-        assert_eq!(sizes, [1, 1, 1, 1, 3, 3, 3, 3]);
         assert_eq!(Plan::new(2, 4, Metric::Euclidean, Search::Paper, false, 1.0).exact_radius, 1);
         assert_eq!(Plan::new(1, 4, Metric::Euclidean, Search::Paper, false, 1.0).base_cells(), 5);
     }

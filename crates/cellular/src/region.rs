@@ -166,7 +166,12 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
         let plan = band.noise.plan();
         let lat = band.noise.lattice::<F32x16, D>(U32x16::splat);
         let n = band.row_len::<K>();
-        let mut table = Table::<D, N>::new(plan.exact_radius, row_cells(band.x0, band.spacing, n));
+        // The row's first and last cells along axis 0: its first and last chunks' cells.
+        let ends = match (band.chunks.first(), band.chunks.last()) {
+            (Some(first), Some(last)) => (first.cell, last.cell),
+            _ => unreachable!("a row has samples"),
+        };
+        let mut table = Table::<D, N>::new(plan.exact_radius, ends);
         let mut hashed: Option<[i32; 4]> = None;
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
@@ -261,13 +266,6 @@ fn put<T: Copy>(out: &mut [MaybeUninit<T>], v: &[T]) {
     for (o, &x) in out.iter_mut().zip(v) {
         o.write(x);
     }
-}
-
-/// The cells along axis 0 of the first and last of the row's `n` samples.
-fn row_cells(x0: (i32, f32), spacing: f32, n: usize) -> (u32, u32) {
-    let cell =
-        |i: usize| (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(position(x0.1, spacing, i, 0).floor()).0);
-    (cell(0), cell(n - 1))
 }
 
 /// The feature points of every cell a row's chunks can draw on, for the rows in one cell along

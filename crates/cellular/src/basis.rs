@@ -8,7 +8,7 @@
 use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array};
 
 use crate::exact::Plan;
-use crate::hash::{Near, affine_state, hashed, offset_deltas, pcg3d, unit};
+use crate::hash::{Near, STEP, affine_state, hashed, offset_deltas, pcg3d, unit};
 use crate::metric::Metric;
 use crate::network::{Keyed, Selection};
 
@@ -203,17 +203,22 @@ fn seeded<R: Real, const D: usize>(lat: &Lattice<R, D>, c: Tuple<R::U, D>) -> Tu
 }
 
 /// The offset of a cell's feature point from the cell's centre, scaled by the jitter, from the
-/// cell's hashed uniforms `u` and id.
+/// cell's hashed uniforms in centred steps (`steps`, see [`crate::hash::centred`]) and id.
 #[inline(always)]
-fn jittered<R: Real, const D: usize>(lat: &Lattice<R, D>, u: Tuple<R, D>, id: R::U) -> Tuple<R, D> {
-    let mut still: Tuple<R, D> = u.map(
+fn jittered<R: Real, const D: usize>(lat: &Lattice<R, D>, steps: Tuple<R, D>, id: R::U) -> Tuple<R, D> {
+    let Some(m) = lat.motion else {
+        // `jitter * (u - 1/2)` in one multiplication, bit for bit.
+        let scale = lat.jitter * STEP;
+        return steps.map(
+            #[inline(always)]
+            |s| s * scale,
+        );
+    };
+    let still = steps.map(
         #[inline(always)]
-        |x| x - 0.5,
+        |s| s * STEP,
     );
-    if let Some(m) = lat.motion {
-        still = m.offset(id, still);
-    }
-    still.map(
+    m.offset(id, still).map(
         #[inline(always)]
         |s| lat.jitter * s,
     )

@@ -91,12 +91,12 @@ pub(crate) fn affine_state<U: Uint, const D: usize>(cell: Tuple<U, D>) -> [U; 4]
     steps(lcg(cell_words(cell)), round, (0, affine))
 }
 
-/// The uniforms and id of a cell from its finished hash words.
+/// The centred uniforms ([`centred`]) and id of a cell from its finished hash words.
 #[inline(always)]
 fn cell_values<R: Real, const D: usize>(h: [R::U; 4]) -> (Tuple<R, D>, R::U) {
     let u = Tuple::from_fn(
         #[inline(always)]
-        |i| unit::<R>(h[i]),
+        |i| centred::<R>(h[i]),
     );
     let id = match D {
         1 => h[1],
@@ -119,10 +119,30 @@ fn finish_cell<U: Uint, const D: usize>(v: [U; 4]) -> [U; 4] {
 #[inline(always)]
 #[must_use]
 pub fn cell_hash<R: Real, const D: usize>(cell: Tuple<R::U, D>) -> (Tuple<R, D>, R::U) {
-    hashed::<R, D>(affine_state(cell))
+    let (c, id) = hashed::<R, D>(affine_state(cell));
+    (
+        c.map(
+            #[inline(always)]
+            |s| s * STEP + 0.5,
+        ),
+        id,
+    )
 }
 
-/// [`cell_hash`] of the cell whose [`affine_state`] is `state`.
+/// The size of [`centred`]'s steps: `2^-24` of a cell.
+pub(crate) const STEP: f32 = 1.0 / 16_777_216.0;
+
+/// Hash word `u`'s uniform ([`unit`]) less one half, in steps of [`STEP`]: a whole number in
+/// `[-2^23, 2^23)`, exact in f32. A jitter's offset is then one multiplication by
+/// `jitter * STEP`, with the bits of `jitter * (unit(u) - 1/2)`: scaling by a power of two is
+/// exact (for a jitter of at least `2^-100`).
+#[inline(always)]
+pub(crate) fn centred<R: Real>(u: R::U) -> R {
+    R::from_i32(u.shr(8) - R::U::splat(1 << 23))
+}
+
+/// The centred uniforms ([`centred`]) and id of the cell whose [`affine_state`] is `state`:
+/// [`cell_hash`] before its uniforms are shifted into `[0, 1)`.
 #[inline(always)]
 pub(crate) fn hashed<R: Real, const D: usize>(state: [R::U; 4]) -> (Tuple<R, D>, R::U) {
     cell_values::<R, D>(finish_cell::<R::U, D>(state))
@@ -306,8 +326,9 @@ mod tests {
             let near = Near::<Wrapping<u32>, D>::new(Tuple(base.map(Wrapping)));
             for (o, delta) in offsets.iter().zip(&deltas) {
                 let cell: [u32; D] = std::array::from_fn(|a| base[a].wrapping_add(o[a] as u32));
-                let (u, id) = hashed::<f32, D>(near.at(*delta));
+                let (c, id) = hashed::<f32, D>(near.at(*delta));
                 let want = first_cell_hash(cell);
+                let u = c.map(|s| s * STEP + 0.5);
                 assert_eq!((u.0, id.0), want, "{D}D base {base:?} offset {o:?}");
                 let (u, id) = cell_hash::<f32, D>(Tuple(cell.map(Wrapping)));
                 assert_eq!((u.0, id.0), want, "{D}D cell {cell:?}");
@@ -331,5 +352,21 @@ mod tests {
         assert_eq!(unit::<f32>(Wrapping(0)), 0.0);
         assert!(unit::<f32>(Wrapping(u32::MAX)) < 1.0);
         assert!(unit::<f32>(Wrapping(u32::MAX)) > 0.999_999);
+    }
+
+    #[test]
+    fn jitter_scaled_centred_steps_have_the_bits_of_jitter_times_unit_less_a_half() {
+        let jitters = [1.0f32, 0.9, 2.0 / 3.0, 0.5, 0.123_456_7, 1e-20, 7.9e-31, 0.0];
+        // Every value of the top 24 bits, which are all that `unit` and `centred` read.
+        for top in (0..1u32 << 24).step_by(7).chain([(1 << 24) - 1, 1 << 23]) {
+            let h = Wrapping(top << 8 | (top & 0xff));
+            let c = centred::<f32>(h);
+            assert_eq!(c, c.trunc(), "{top:#x}");
+            assert!((-8_388_608.0..8_388_608.0).contains(&c), "{top:#x}");
+            for jitter in jitters {
+                let want = jitter * (unit::<f32>(h) - 0.5);
+                assert_eq!((c * (jitter * STEP)).to_bits(), want.to_bits(), "{top:#x} jitter {jitter}");
+            }
+        }
     }
 }

@@ -120,12 +120,15 @@ fn finish_cell<U: Uint, const D: usize>(v: [U; 4]) -> [U; 4] {
 #[must_use]
 pub fn cell_hash<R: Real, const D: usize>(cell: Tuple<R::U, D>) -> (Tuple<R, D>, R::U) {
     let (c, id) = hashed::<R, D>(affine_state(cell));
-    (
-        c.map(
-            #[inline(always)]
-            |s| s * STEP + 0.5,
-        ),
-        id,
+    (uniforms(c), id)
+}
+
+/// The uniforms in `[0, 1)` of centred steps ([`centred`]): [`unit`]'s values, bit for bit.
+#[inline(always)]
+fn uniforms<R: Real, const D: usize>(steps: Tuple<R, D>) -> Tuple<R, D> {
+    steps.map(
+        #[inline(always)]
+        |s| s * STEP + 0.5,
     )
 }
 
@@ -222,7 +225,7 @@ pub(crate) const fn offset_deltas<const D: usize, const N: usize>(offsets: &[[i3
 #[inline(always)]
 #[must_use]
 pub fn unit<R: Real>(u: R::U) -> R {
-    R::from_i32(u.shr(8)) * (1.0 / 16_777_216.0)
+    R::from_i32(u.shr(8)) * STEP
 }
 
 /// The lattice offset a seed adds to every cell coordinate: seeds pick far-apart regions of one
@@ -328,7 +331,7 @@ mod tests {
                 let cell: [u32; D] = std::array::from_fn(|a| base[a].wrapping_add(o[a] as u32));
                 let (c, id) = hashed::<f32, D>(near.at(*delta));
                 let want = first_cell_hash(cell);
-                let u = c.map(|s| s * STEP + 0.5);
+                let u = uniforms(c);
                 assert_eq!((u.0, id.0), want, "{D}D base {base:?} offset {o:?}");
                 let (u, id) = cell_hash::<f32, D>(Tuple(cell.map(Wrapping)));
                 assert_eq!((u.0, id.0), want, "{D}D cell {cell:?}");
@@ -357,7 +360,8 @@ mod tests {
     #[test]
     fn jitter_scaled_centred_steps_have_the_bits_of_jitter_times_unit_less_a_half() {
         let jitters = [1.0f32, 0.9, 2.0 / 3.0, 0.5, 0.123_456_7, 1e-20, 7.9e-31, 0.0];
-        // Every value of the top 24 bits, which are all that `unit` and `centred` read.
+        // Every 7th value of the top 24 bits (which are all that `unit` and `centred` read), and
+        // the ends and middle.
         for top in (0..1u32 << 24).step_by(7).chain([(1 << 24) - 1, 1 << 23]) {
             let h = Wrapping(top << 8 | (top & 0xff));
             let c = centred::<f32>(h);

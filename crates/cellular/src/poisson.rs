@@ -22,7 +22,7 @@
 
 use std::num::Wrapping;
 
-use crate::hash::pcg4d;
+use crate::hash::{STEP, pcg4d};
 
 /// Rings searched at most: enough for any density the constructor accepts (a line needs more
 /// rings than a plane for the same number of points).
@@ -114,7 +114,7 @@ impl<const D: usize> Poisson<D> {
             state = pcg4d([state[0], state[1], state[2], state[3] ^ i as u32].map(Wrapping)).map(|v| v.0);
             let mut p = [0.0; D];
             for (a, x) in p.iter_mut().enumerate() {
-                *x = cell[a] as f32 + (state[a] >> 8) as f32 * (1.0 / 16_777_216.0);
+                *x = cell[a] as f32 + (state[a] >> 8) as f32 * STEP;
             }
             visit(p, first[1]);
         }

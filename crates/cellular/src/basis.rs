@@ -5,7 +5,7 @@
 //! SIMD kernel and (recorded) the GPU shader. A sample is given as an integer cell and a local
 //! offset in it, so precision does not depend on the distance from the origin.
 
-use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array};
+use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array, unrolled};
 
 use crate::exact::Plan;
 use crate::hash::{Near, STEP, affine_state, hashed, offset_deltas, pcg3d, unit};
@@ -375,27 +375,33 @@ fn insert<R: Real, const K: usize>(best: [Candidate<R>; K], c: Candidate<R>) -> 
 fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<R, D>, r: f32) -> R {
     let h = (R::one() - jitter) * 0.5;
     let zero = R::zero();
-    // Distance along each axis to the nearest box among the cells in the block.
-    let inside: Tuple<R, D> = local.map(
-        #[inline(always)]
-        |l| (h - l).max(l - (R::one() - h)).max(zero),
-    );
-    // The metric chosen once, and each offset built by constant indices: a loop that writes
-    // `v.0[i]` for a variable `i`, with a match on the metric inside, sent LLVM through the
-    // stack and gathers, at more cost than the whole base search.
+    // The metric chosen once, each axis' share of the key computed once (inside the block:
+    // the distance to its nearest box; across: to the nearest box beyond the block), and each
+    // offset's shares picked by constant indices. A rolled loop over the axes that built each
+    // offset and its key afresh was vectorised by LLVM across the axes, into gathers and
+    // scatters that took 40% of an exact 3D render.
     metric.chosen(
         #[inline(always)]
         |metric| {
+            let inside: Tuple<R, D> = local.map(
+                #[inline(always)]
+                |l| metric.share((h - l).max(l - (R::one() - h)).max(zero)),
+            );
+            let across: Tuple<R, D> = local.map(
+                #[inline(always)]
+                |l| metric.share(h + l.min(R::one() - l) + r),
+            );
             let mut best = R::splat(f32::INFINITY);
-            for i in 0..D {
-                let l = local.0[i];
-                let across = h + l.min(R::one() - l) + r;
-                let v: Tuple<R, D> = Tuple::from_fn(
-                    #[inline(always)]
-                    |a| if a == i { across } else { inside.0[a] },
-                );
-                best = best.min(metric.key(v));
-            }
+            unrolled::<D>(
+                #[inline(always)]
+                |i| {
+                    let shares: Tuple<R, D> = Tuple::from_fn(
+                        #[inline(always)]
+                        |a| if a == i { across.0[a] } else { inside.0[a] },
+                    );
+                    best = best.min(metric.joined(shares));
+                },
+            );
             best
         },
     )
@@ -536,11 +542,7 @@ pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
     cands: Tuple<Candidate<R>, N>,
     ring: impl Fn([i32; D]) -> Candidate<R>,
 ) -> [Candidate<R>; K] {
-    let sorted = Selection::<N, K>::NETWORK.apply(cands);
-    let best: [Candidate<R>; K] = array(
-        #[inline(always)]
-        |k| sorted.0[k],
-    );
+    let best = Selection::<N, K>::apply(cands);
     if plan.exact_radius <= plan.base_radius {
         return best;
     }

@@ -53,26 +53,26 @@
 //! bands; rows in the same cells share a table of each cell's feature point, hashed once, and
 //! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
 //! with the per-point path's bits; the per-point column is the same render at twice the
-//! spacing, where every sample hashes its own cells as a shader does. Measured on the 2-core
-//! AVX-512 development machine (with glibc's mmap threshold fixed, as the bench's docs
+//! spacing, where every sample hashes its own cells as a shader does. Measured on a 2-core AMD
+//! EPYC with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as the bench's docs
 //! describe, so that runs repeat), ns per sample (lower is better), every column from one run:
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.07 | 1.36 | 5.32 | 0.58 | 3.56 | 63.0 | 32.7 |
-//! | 2D F2, 1024^2 | 4.49 | 5.19 | 8.02 | 2.29 | 4.76 | - | 33.5 |
-//! | 3D F1, 128^3 | 7.19 | 12.2 | 19.6 | 3.47 | 13.1 | 146.0 | 101.0 |
-//! | 3D F2, 128^3 | 31.5 | 37.8 | 42.2 | 15.7 | 15.3 | - | 103.6 |
+//! | 2D F1, 1024^2 | 1.80 | 2.15 | 6.49 | 0.92 | 4.28 | 67.1 | 39.8 |
+//! | 2D F2, 1024^2 | 5.94 | 7.13 | 10.4 | 3.00 | 5.51 | - | 40.6 |
+//! | 3D F1, 128^3 | 8.01 | 9.55 | 24.3 | 3.90 | 15.6 | 130.5 | 115.7 |
+//! | 3D F2, 128^3 | 12.2 | 16.1 | 30.2 | 6.18 | 17.8 | - | 117.5 |
 //!
-//! As ratios, one thread against one thread: 2D F1 at 3.3x the speed of simdnoise, 59x that of
-//! noise-rs and 31x that of fastnoise-lite; 3D F1 at 1.8x simdnoise, 20x noise-rs and 14x
-//! fastnoise-lite; 2D F2 at 1.06x simdnoise; 3D F2 at 0.49x simdnoise and 3.3x fastnoise-lite.
+//! As ratios, one thread against one thread: 2D F1 at 2.4x the speed of simdnoise, 37x that of
+//! noise-rs and 22x that of fastnoise-lite; 3D F1 at 1.9x simdnoise, 16x noise-rs and 14x
+//! fastnoise-lite; 2D F2 at 0.93x simdnoise; 3D F2 at 1.5x simdnoise and 9.6x fastnoise-lite.
 //! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
-//! and no ids.) The tables make rendering 1.3x to 5x the per-point path, whose cells share
-//! the affine part of their hashes (the `hash` module's `Near`). The exact search costs 1.16x
-//! (2D F2) to 1.70x (3D F1) the `3^d` search: where any lane of a chunk is unsure, the whole
-//! chunk looks at the ring. Two threads give 1.8x to 2.1x one. The machine is a shared VM:
-//! a line varies by up to 25% from run to run. Without the fixed
+//! and no ids.) The tables make rendering 1.8x to 3.6x the per-point path, whose cells share
+//! the affine part of their hashes (the `hash` module's `Near`). The exact search costs 1.19x
+//! (2D F1) to 1.32x (3D F2) the `3^d` search: where any lane of a chunk is unsure, the whole
+//! chunk looks at the ring. Two threads give 1.96x to 2.05x one. The machine is a shared VM:
+//! a line varies by up to 10% from run to run. Without the fixed
 //! threshold, a render that allocates its output afresh can spend much of its time in page
 //! faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.

@@ -41,7 +41,18 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
-        if D == 1 { self.share(d.0[0]) } else { self.key_with_rest(d.0[0], self.rest_key(d)) }
+        self.joined(d.map(
+            #[inline(always)]
+            |x| self.share(x),
+        ))
+    }
+
+    /// The key of an offset whose axes' shares ([`Metric::share`]) are `shares`: bit for bit
+    /// [`Metric::key`] of that offset, for a caller that reuses shares between offsets.
+    #[inline(always)]
+    #[must_use]
+    pub(crate) fn joined<R: Real, const D: usize>(self, shares: Tuple<R, D>) -> R {
+        if D == 1 { shares.0[0] } else { self.join(shares.0[0], self.rest_joined(shares)) }
     }
 
     /// The joined shares of axes 1.. of offset `d` (`D` at least 2): the part of its key that
@@ -49,11 +60,20 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn rest_key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
+        self.rest_joined(d.map(
+            #[inline(always)]
+            |x| self.share(x),
+        ))
+    }
+
+    /// The joined shares of axes 1.. (`D` at least 2).
+    #[inline(always)]
+    fn rest_joined<R: Real, const D: usize>(self, shares: Tuple<R, D>) -> R {
         // A plain loop, not `Iterator::fold`: LLVM may leave a fold out of line, compiled
         // without the dispatched kernel's wide vectors.
-        let mut acc = self.share(d.0[1]);
+        let mut acc = shares.0[1];
         for a in 2..D {
-            acc = self.join(acc, self.share(d.0[a]));
+            acc = self.join(acc, shares.0[a]);
         }
         acc
     }
@@ -68,7 +88,7 @@ impl Metric {
 
     /// One axis' share of a key.
     #[inline(always)]
-    fn share<R: Real>(self, d: R) -> R {
+    pub(crate) fn share<R: Real>(self, d: R) -> R {
         match self {
             Metric::Euclidean | Metric::SquaredEuclidean => d * d,
             Metric::Manhattan | Metric::Chebyshev => d.abs(),

@@ -6,13 +6,13 @@
 //! and each pair keeps the smaller at the low slot and the larger at the high one, payload and
 //! all. No data-dependent branch exists: the same code runs in SIMD lanes and in a shader.
 //!
-//! Networks are built by `const fn`s, so the one the search uses is a compile-time constant:
-//! after inlining, every swizzle index is known and the whole network compiles to straight-line
-//! compare-and-blend code. [`Network::sorting`] is Batcher's odd-even merge sort (any length);
+//! Networks are built by `const fn`s, so the one the search uses is a compile-time constant
+//! ([`Selection`]): small ones compile to straight-line compare-and-blend code with every
+//! swizzle index known, larger ones to short loops ([`Selection::apply`]). [`Network::sorting`] is Batcher's odd-even merge sort (any length);
 //! [`Network::selection`] keeps only the comparators that decide the first `k` outputs, or uses
 //! `k` insertion passes when that is smaller. Both are checked by the 0-1 principle.
 
-use worley_shade::{Real, Tuple};
+use worley_shade::{Real, Tuple, array};
 
 /// Something a comparator network can sort: a key and whatever travels with it.
 pub trait Keyed<R: Real>: Copy {
@@ -131,9 +131,20 @@ impl Network {
     #[must_use]
     pub const fn selection(n: usize, k: usize) -> Network {
         let k = if k < n { k } else { n };
-        let pruned = Network::sorting(n).pruned(k);
-        let insertion = Network::insertion(n, k);
-        if insertion.count < pruned.count { insertion } else { pruned }
+        if Network::selects_by_insertion(n, k) {
+            Network::insertion(n, k)
+        } else {
+            Network::sorting(n).pruned(k)
+        }
+    }
+
+    /// Whether [`Network::selection`] of `k` out of `n` is the insertion network: a sort of
+    /// the first `k` slots and then, for each further slot `m`, the comparators `(k - 1, m)`,
+    /// `(k - 2, k - 1)`, ..., `(0, 1)`, because that takes fewer comparators than the pruned sort.
+    #[must_use]
+    pub const fn selects_by_insertion(n: usize, k: usize) -> bool {
+        let k = if k < n { k } else { n };
+        Network::insertion(n, k).count < Network::sorting(n).pruned(k).count
     }
 
     /// Sorts the first `k` slots, then bubbles each further slot into them.
@@ -218,62 +229,7 @@ impl Network {
         let start = if l == 0 { 0 } else { self.ends[l - 1] as usize };
         &self.pairs[start..self.ends[l] as usize]
     }
-
-    /// Runs the network on a long tuple, layer by layer. A layer is the paper's pair of
-    /// swizzles (the low slots and their partners) and a compare-select; since its comparators
-    /// are disjoint, it is written back slot pair by slot pair, which is the same result
-    /// without copying the untouched slots.
-    ///
-    /// The comparators are stored layer after layer, so running them in order runs the
-    /// layers in order. Networks of up to [`UNROLLED`] comparators are written out comparator
-    /// by comparator, which after inlining is straight-line code with constant slots (kept in
-    /// registers where they fit); larger networks run layer by layer as loops, which keeps
-    /// their code (and compile time) small.
-    ///
-    /// # Panics
-    /// If `N` is not the network's length.
-    #[inline(always)]
-    #[must_use]
-    pub fn apply<R: Real, T: Keyed<R>, const N: usize>(&self, t: Tuple<T, N>) -> Tuple<T, N> {
-        assert_eq!(N, self.n, "network length");
-        #[inline(always)]
-        fn compare<R: Real, T: Keyed<R>, const N: usize>(t: &mut Tuple<T, N>, (i, j): (u8, u8)) {
-            let (lo, hi) = (t.0[i as usize], t.0[j as usize]);
-            // Swap where the pair is out of order: the high slot's key is below the low's.
-            let swap = hi.key().lt(lo.key());
-            t.0[i as usize] = T::select(swap, hi, lo);
-            t.0[j as usize] = T::select(swap, lo, hi);
-        }
-        let mut t = t;
-        /// Comparator `c` of the network, if it has one: written out once per `c`, so the
-        /// compiler sees straight-line code with constant slots rather than a loop it may
-        /// keep (and keep the slots in memory for).
-        macro_rules! unrolled {
-            ($($c:literal)*) => {
-                $(
-                    if $c < self.count {
-                        compare(&mut t, self.pairs[$c]);
-                    }
-                )*
-            };
-        }
-        if self.count <= UNROLLED {
-            unrolled!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
-        } else {
-            for l in 0..self.depth {
-                for &pair in self.layer(l) {
-                    compare(&mut t, pair);
-                }
-            }
-        }
-        t
-    }
 }
-
-/// The most comparators a network may have to be unrolled by [`Network::apply`] (the 2D
-/// networks and the 3D one for F1).
-pub const UNROLLED: usize = 32;
-const _: () = assert!(UNROLLED == 32, "Network::apply writes out 32 comparators");
 
 /// The selection network of `K` out of `N`, as a compile-time constant.
 pub struct Selection<const N: usize, const K: usize>;
@@ -281,7 +237,87 @@ pub struct Selection<const N: usize, const K: usize>;
 impl<const N: usize, const K: usize> Selection<N, K> {
     /// The network.
     pub const NETWORK: Network = Network::selection(N, K);
+
+    /// The `K` smallest of `t`, in order: the network run on the long tuple.
+    ///
+    /// A layer of the network is the paper's pair of swizzles (the low slots and their
+    /// partners) and a compare-select; since its comparators are disjoint, it is written back
+    /// slot pair by slot pair, which is the same result without copying the untouched slots.
+    /// The comparators are stored layer after layer, so running them in order runs the layers
+    /// in order. How they run depends on the network, decided when the code is instantiated:
+    ///
+    /// - up to [`UNROLLED`] comparators (the 2D networks, the 3D one for F1): written out one by
+    ///   one, straight-line code with constant slots, kept in registers where they fit;
+    /// - an insertion network ([`Network::selects_by_insertion`]; the 3D and 4D ones for F2 and
+    ///   beyond): its comparators in their order, as a loop over the inserted slots. The `K`
+    ///   best stay in registers and the other slots are only read: the same bits as the
+    ///   layers, at a fraction of their cost in loads and stores (a layer loop took 70% of a 3D
+    ///   F2 render);
+    /// - any other: layer by layer, as a loop, which keeps its code (and compile time) small.
+    #[inline(always)]
+    #[must_use]
+    pub fn apply<R: Real, T: Keyed<R>>(t: Tuple<T, N>) -> [T; K] {
+        const { assert!(K <= N, "a selection keeps at most its inputs") };
+        if const { Self::NETWORK.count <= UNROLLED } {
+            let mut t = t;
+            /// Comparator `c` of the network, if it has one, with its slots as constants.
+            macro_rules! unrolled {
+                ($($c:literal)*) => {
+                    $(
+                        if const { $c < Self::NETWORK.count } {
+                            let (i, j) = const { Self::NETWORK.pairs[$c] };
+                            (t.0[i as usize], t.0[j as usize]) = compare(t.0[i as usize], t.0[j as usize]);
+                        }
+                    )*
+                };
+            }
+            unrolled!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
+            array(
+                #[inline(always)]
+                |k| t.0[k],
+            )
+        } else if const { Network::selects_by_insertion(N, K) } {
+            let mut best = Selection::<K, K>::apply(Tuple::from_fn(
+                #[inline(always)]
+                |i| t.0[i],
+            ));
+            for &slot in &t.0[K..] {
+                // Comparator (K - 1, m), whose loser is never read again, then (i - 1, i) for
+                // i from K - 1 down to 1.
+                (best[K - 1], _) = compare(best[K - 1], slot);
+                for i in (1..K).rev() {
+                    (best[i - 1], best[i]) = compare(best[i - 1], best[i]);
+                }
+            }
+            best
+        } else {
+            let mut t = t;
+            let net = &Self::NETWORK;
+            for l in 0..net.depth {
+                for &(i, j) in net.layer(l) {
+                    (t.0[i as usize], t.0[j as usize]) = compare(t.0[i as usize], t.0[j as usize]);
+                }
+            }
+            array(
+                #[inline(always)]
+                |k| t.0[k],
+            )
+        }
+    }
 }
+
+/// One comparator: the pair `(lo, hi)` in order, swapped where the high slot's key is below
+/// the low's.
+#[inline(always)]
+fn compare<R: Real, T: Keyed<R>>(lo: T, hi: T) -> (T, T) {
+    let swap = hi.key().lt(lo.key());
+    (T::select(swap, hi, lo), T::select(swap, lo, hi))
+}
+
+/// The most comparators a network may have to be written out by [`Selection::apply`] (the 2D
+/// networks and the 3D one for F1).
+pub const UNROLLED: usize = 32;
+const _: () = assert!(UNROLLED == 32, "Selection::apply writes out 32 comparators");
 
 #[cfg(test)]
 mod tests {
@@ -357,9 +393,8 @@ mod tests {
         }
     }
 
-    fn check_random<const N: usize>(k: usize, seed: u32) {
+    fn check_random<const N: usize, const K: usize>(seed: u32) {
         let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
-        let net = Network::selection(N, k);
         for _ in 0..200 {
             let t: Tuple<Tagged, N> = Tuple::from_fn(|i| {
                 state ^= state << 13;
@@ -368,24 +403,29 @@ mod tests {
                 // Distinct keys, so the order (and so each payload's place) is unique.
                 Tagged { key: (state >> 8) as f32 + i as f32 / N as f32, tag: i as u32 }
             });
-            let out = net.apply::<f32, Tagged, N>(t);
+            let out = Selection::<N, K>::apply::<f32, Tagged>(t);
             let mut want = t.0.to_vec();
             want.sort_by(|a, b| a.key.total_cmp(&b.key));
-            for (got, w) in out.0.iter().zip(&want).take(k) {
-                assert_eq!((got.key, got.tag), (w.key, w.tag), "n = {N}, k = {k}");
+            for (got, w) in out.iter().zip(&want) {
+                assert_eq!((got.key, got.tag), (w.key, w.tag), "n = {N}, k = {K}");
             }
         }
     }
 
     #[test]
     fn networks_agree_with_slice_sort_on_random_keys_with_payloads() {
-        for k in 1..=4 {
-            check_random::<5>(k, 1);
-            check_random::<9>(k, 2);
-            check_random::<27>(k, 3);
-            check_random::<81>(k, 4);
+        /// Every `k` up to 4 for `n` slots: written out or looped, as the network's size says.
+        fn up_to_four<const N: usize>(seed: u32) {
+            check_random::<N, 1>(seed);
+            check_random::<N, 2>(seed);
+            check_random::<N, 3>(seed);
+            check_random::<N, 4>(seed);
         }
-        check_random::<16>(16, 5);
+        up_to_four::<5>(1);
+        up_to_four::<9>(2);
+        up_to_four::<27>(3);
+        up_to_four::<81>(4);
+        check_random::<16, 16>(5);
     }
 
     #[test]
@@ -397,5 +437,11 @@ mod tests {
                 assert!(net.comparators() > 0 && net.comparators() < MAX_COMPARATORS);
             }
         }
+        // Each of `Selection::apply`'s three ways is taken, as its docs say.
+        assert!(Selection::<27, 1>::NETWORK.comparators() <= UNROLLED);
+        assert!(Selection::<27, 2>::NETWORK.comparators() > UNROLLED && Network::selects_by_insertion(27, 2));
+        assert!(
+            Selection::<16, 16>::NETWORK.comparators() > UNROLLED && !Network::selects_by_insertion(16, 16)
+        );
     }
 }

@@ -281,6 +281,9 @@ struct Table<const D: usize, const N: usize> {
     first: u32,
     /// Entries per line (a multiple of 16).
     width: usize,
+    /// The other axes' offsets of each line (axis 0's entry is `-radius`), computed once: the
+    /// divisions that find them took a tenth of an exact 3D render when redone per row.
+    line_offsets: Vec<[i32; D]>,
     /// Jittered offsets: line `m`, axis `a`, entry `e` at `(m * D + a) * width + e`.
     offsets: Vec<f32>,
     /// Cell ids: line `m`, entry `e` at `m * width + e`.
@@ -310,6 +313,9 @@ impl<const D: usize, const N: usize> Table<D, N> {
             radius,
             first,
             width,
+            line_offsets: (0..lines)
+                .map(|m| block_offset::<D>(m * (2 * radius as usize + 1), radius))
+                .collect(),
             offsets: vec![0.0; lines * D * width],
             ids: vec![0; lines * width],
             rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
@@ -332,16 +338,6 @@ impl<const D: usize, const N: usize> Table<D, N> {
         (line * D * self.width + x, line * self.width + x)
     }
 
-    /// Number of lines: one per offset of the other axes within the radius.
-    fn lines(&self) -> usize {
-        self.ids.len() / self.width
-    }
-
-    /// The other axes' offsets of line `m` (axis 0's entry is `-radius`).
-    fn line_offset(&self, m: usize) -> [i32; D] {
-        block_offset::<D>(m * (2 * self.radius as usize + 1), self.radius)
-    }
-
     /// Fills the table with the feature points for rows in `cell` along the other axes.
     #[inline(always)]
     fn hash(&mut self, plan: &Plan, lat: &Lattice<F32x16, D>, cell: [i32; 4]) {
@@ -351,8 +347,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
             #[inline(always)]
             |i| i as u32,
         ));
-        for m in 0..self.lines() {
-            let o = self.line_offset(m);
+        for (m, o) in self.line_offsets.iter().enumerate() {
             for e in (0..width).step_by(LANES) {
                 let x = U32x16::splat(base.wrapping_add(e as u32)) + lane;
                 let c: Tuple<U32x16, D> = Tuple::from_fn(
@@ -377,8 +372,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
             return;
         }
         let width = self.width;
-        for m in 0..self.lines() {
-            let o = self.line_offset(m);
+        for (m, o) in self.line_offsets.iter().enumerate() {
             for e in (0..width).step_by(LANES) {
                 let d: Tuple<F32x16, D> = Tuple::from_fn(
                     #[inline(always)]

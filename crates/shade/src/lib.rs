@@ -85,5 +85,5 @@ pub use ir::{Op, Program, ScalarType, Uniform, UniformKind};
 pub use lanes::{F32x16, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on, dispatch_wide};
 pub use real::{Bundle, LeafZip, Mask, Real, Uint, W32};
 pub use record::{PortValue, RecBool, RecF32, RecLeaf, RecU32, Recorder};
-pub use tuple::{Tuple, Vec2, Vec3, Vec4, array};
+pub use tuple::{Tuple, Vec2, Vec3, Vec4, array, unrolled};
 pub use values::{Column, Grid, UniformValues};

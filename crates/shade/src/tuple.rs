@@ -26,6 +26,31 @@ pub fn array<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
     unsafe { std::mem::transmute_copy(&out) }
 }
 
+/// Calls `f(0)`, `f(1)`, ..., `f(N - 1)` in order, written out for `N` up to 4 (a loop beyond).
+///
+/// Each call sees a constant index, so a body that builds tuples from it folds to straight-line
+/// code. A rolled loop over a tuple's axes with a long lane body is one LLVM may vectorise
+/// across the axes instead, into gathers and scatters that cost more than the body. The
+/// branches are decided per `N` when the code is instantiated, so only `N` bodies are compiled.
+#[inline(always)]
+pub fn unrolled<const N: usize>(mut f: impl FnMut(usize)) {
+    if const { N > 0 } {
+        f(0);
+    }
+    if const { N > 1 } {
+        f(1);
+    }
+    if const { N > 2 } {
+        f(2);
+    }
+    if const { N > 3 } {
+        f(3);
+    }
+    for i in 4..N {
+        f(i);
+    }
+}
+
 /// `N` values of type `T`; element-wise arithmetic when `T` is a [`Real`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tuple<T, const N: usize>(pub [T; N]);
@@ -328,6 +353,22 @@ impl<R: Real, B: Bundle<R> + Copy, const N: usize> Bundle<R> for Tuple<B, N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every index from 0 to `N - 1` once and in order, written out or looped.
+    fn calls<const N: usize>() -> Vec<usize> {
+        let mut seen = Vec::new();
+        unrolled::<N>(|i| seen.push(i));
+        seen
+    }
+
+    #[test]
+    fn unrolled_calls_each_index_in_order() {
+        assert!(calls::<0>().is_empty());
+        assert_eq!(calls::<1>(), [0]);
+        assert_eq!(calls::<3>(), [0, 1, 2]);
+        assert_eq!(calls::<4>(), [0, 1, 2, 3]);
+        assert_eq!(calls::<7>(), (0..7).collect::<Vec<_>>());
+    }
 
     #[test]
     fn swizzle_join_split() {

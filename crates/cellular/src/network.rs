@@ -8,9 +8,10 @@
 //!
 //! Networks are built by `const fn`s, so the one the search uses is a compile-time constant
 //! ([`Selection`]): small ones compile to straight-line compare-and-blend code with every
-//! swizzle index known, larger ones to short loops ([`Selection::apply`]). [`Network::sorting`] is Batcher's odd-even merge sort (any length);
-//! [`Network::selection`] keeps only the comparators that decide the first `k` outputs, or uses
-//! `k` insertion passes when that is smaller. Both are checked by the 0-1 principle.
+//! swizzle index known, larger ones to short loops ([`Selection::apply`]).
+//! [`Network::sorting`] is Batcher's odd-even merge sort (any length); [`Network::selection`]
+//! keeps only the comparators that decide the first `k` outputs, or uses `k` insertion passes
+//! when that is smaller. Both are checked by the 0-1 principle.
 
 use worley_shade::{Real, Tuple, array};
 

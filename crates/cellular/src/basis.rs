@@ -10,7 +10,7 @@ use worley_shade::{Bundle, LeafZip, Real, Tuple, Uint, array, unrolled};
 use crate::exact::Plan;
 use crate::hash::{Near, STEP, affine_state, hashed, offset_deltas, pcg3d, unit};
 use crate::metric::Metric;
-use crate::network::{Keyed, Selection};
+use crate::network::{Keyed, Selection, insert};
 
 /// The run-time parameters of the lattice (uniforms on the GPU).
 #[derive(Clone, Copy, Debug)]
@@ -355,20 +355,6 @@ pub fn feature_at<R: Real, const D: usize>(
     feature(plan, lat, cell, local, o, of)
 }
 
-/// Inserts `c` into the sorted list `best` (a bubble pass of `K` comparators).
-#[inline(always)]
-fn insert<R: Real, const K: usize>(best: [Candidate<R>; K], c: Candidate<R>) -> [Candidate<R>; K] {
-    let mut best = best;
-    let mut carry = c;
-    for slot in best.iter_mut() {
-        let smaller = carry.key.lt(slot.key);
-        let (lo, hi) = (Keyed::select(smaller, carry, *slot), Keyed::select(smaller, *slot, carry));
-        *slot = lo;
-        carry = hi;
-    }
-    best
-}
-
 /// The key of the nearest point any cell outside the `(2r+1)^D` block around the sample's cell
 /// can hold: along each axis, the nearest box beyond the block, and the metric of that offset.
 #[inline(always)]
@@ -554,7 +540,7 @@ pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
         || {
             let mut wide = best;
             for o in plan.ring_offsets::<D>() {
-                wide = insert(wide, ring(o));
+                insert(&mut wide, ring(o));
             }
             wide
         },

@@ -59,22 +59,22 @@
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.80 | 2.15 | 6.49 | 0.92 | 4.28 | 67.1 | 39.8 |
-//! | 2D F2, 1024^2 | 5.94 | 7.13 | 10.4 | 3.00 | 5.51 | - | 40.6 |
-//! | 3D F1, 128^3 | 8.01 | 9.55 | 24.3 | 3.90 | 15.6 | 130.5 | 115.7 |
-//! | 3D F2, 128^3 | 12.2 | 16.1 | 30.2 | 6.18 | 17.8 | - | 117.5 |
+//! | 2D F1, 1024^2 | 1.87 | 2.27 | 6.65 | 0.96 | 4.41 | 65.6 | 40.3 |
+//! | 2D F2, 1024^2 | 4.61 | 5.70 | 12.2 | 2.33 | 5.54 | - | 40.8 |
+//! | 3D F1, 128^3 | 7.41 | 9.01 | 24.3 | 3.99 | 15.6 | 128.9 | 115.7 |
+//! | 3D F2, 128^3 | 12.1 | 15.4 | 31.4 | 6.20 | 18.3 | - | 117.5 |
 //!
-//! As ratios, one thread against one thread: 2D F1 at 2.4x the speed of simdnoise, 37x that of
-//! noise-rs and 22x that of fastnoise-lite; 3D F1 at 1.9x simdnoise, 16x noise-rs and 14x
-//! fastnoise-lite; 2D F2 at 0.93x simdnoise; 3D F2 at 1.5x simdnoise and 9.6x fastnoise-lite.
+//! As ratios, one thread against one thread: 2D F1 at 2.4x the speed of simdnoise, 35x that of
+//! noise-rs and 22x that of fastnoise-lite; 3D F1 at 2.1x simdnoise, 17x noise-rs and 16x
+//! fastnoise-lite; 2D F2 at 1.2x simdnoise; 3D F2 at 1.5x simdnoise and 9.7x fastnoise-lite.
 //! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
-//! and no ids.) The tables make rendering 1.8x to 3.6x the per-point path, whose cells share
-//! the affine part of their hashes (the `hash` module's `Near`). The exact search costs 1.19x
-//! (2D F1) to 1.32x (3D F2) the `3^d` search: where any lane of a chunk is unsure, the whole
-//! chunk looks at the ring. Two threads give 1.96x to 2.05x one. The machine is a shared VM:
-//! a line varies by up to 10% from run to run. Without the fixed
-//! threshold, a render that allocates its output afresh can spend much of its time in page
-//! faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
+//! and no ids.) The tables make rendering 2.6x to 3.6x the per-point path, whose cells share
+//! the affine part of their hashes (the `hash` module's `Near`). The exact search costs 1.21x
+//! (2D F1) to 1.27x (3D F2) the `3^d` search: where any lane of a chunk is unsure, the whole
+//! chunk looks at the ring. Two threads give 1.86x to 1.98x one. The machine is a shared VM:
+//! a line varies by up to 10% from run to run (the per-point 2D F2 line by up to 25%). Without
+//! the fixed threshold, a render that allocates its output afresh can spend much of its time in
+//! page faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.
 //!
 //! ## Pictures

@@ -41,10 +41,7 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
-        self.joined(d.map(
-            #[inline(always)]
-            |x| self.share(x),
-        ))
+        if D == 1 { self.share(d.0[0]) } else { self.key_with_rest(d.0[0], self.rest_key(d)) }
     }
 
     /// The key of an offset whose axes' shares ([`Metric::share`]) are `shares`: bit for bit
@@ -52,7 +49,17 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub(crate) fn joined<R: Real, const D: usize>(self, shares: Tuple<R, D>) -> R {
-        if D == 1 { shares.0[0] } else { self.join(shares.0[0], self.rest_joined(shares)) }
+        if D == 1 {
+            shares.0[0]
+        } else {
+            self.join(
+                shares.0[0],
+                self.rest_joined::<R, D>(
+                    #[inline(always)]
+                    |a| shares.0[a],
+                ),
+            )
+        }
     }
 
     /// The joined shares of axes 1.. of offset `d` (`D` at least 2): the part of its key that
@@ -60,20 +67,21 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn rest_key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
-        self.rest_joined(d.map(
+        self.rest_joined::<R, D>(
             #[inline(always)]
-            |x| self.share(x),
-        ))
+            |a| self.share(d.0[a]),
+        )
     }
 
-    /// The joined shares of axes 1.. (`D` at least 2).
+    /// The shares `share(a)` of axes 1.. joined (`D` at least 2), each computed where it is
+    /// joined.
     #[inline(always)]
-    fn rest_joined<R: Real, const D: usize>(self, shares: Tuple<R, D>) -> R {
+    fn rest_joined<R: Real, const D: usize>(self, share: impl Fn(usize) -> R) -> R {
         // A plain loop, not `Iterator::fold`: LLVM may leave a fold out of line, compiled
         // without the dispatched kernel's wide vectors.
-        let mut acc = shares.0[1];
+        let mut acc = share(1);
         for a in 2..D {
-            acc = self.join(acc, shares.0[a]);
+            acc = self.join(acc, share(a));
         }
         acc
     }

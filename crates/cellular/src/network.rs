@@ -131,12 +131,7 @@ impl Network {
     /// other outputs hold the rest in no order).
     #[must_use]
     pub const fn selection(n: usize, k: usize) -> Network {
-        let k = if k < n { k } else { n };
-        if Network::selects_by_insertion(n, k) {
-            Network::insertion(n, k)
-        } else {
-            Network::sorting(n).pruned(k)
-        }
+        Network::selection_chosen(n, k).0
     }
 
     /// Whether [`Network::selection`] of `k` out of `n` is the insertion network: a sort of
@@ -144,8 +139,16 @@ impl Network {
     /// `(k - 2, k - 1)`, ..., `(0, 1)`, because that takes fewer comparators than the pruned sort.
     #[must_use]
     pub const fn selects_by_insertion(n: usize, k: usize) -> bool {
+        Network::selection_chosen(n, k).1
+    }
+
+    /// The selection network and whether it is the insertion network, each candidate built
+    /// once.
+    const fn selection_chosen(n: usize, k: usize) -> (Network, bool) {
         let k = if k < n { k } else { n };
-        Network::insertion(n, k).count < Network::sorting(n).pruned(k).count
+        let inserting = Network::insertion(n, k);
+        let pruned = Network::sorting(n).pruned(k);
+        if inserting.count < pruned.count { (inserting, true) } else { (pruned, false) }
     }
 
     /// Sorts the first `k` slots, then bubbles each further slot into them.
@@ -236,8 +239,9 @@ impl Network {
 pub struct Selection<const N: usize, const K: usize>;
 
 impl<const N: usize, const K: usize> Selection<N, K> {
+    const CHOSEN: (Network, bool) = Network::selection_chosen(N, K);
     /// The network.
-    pub const NETWORK: Network = Network::selection(N, K);
+    pub const NETWORK: Network = Self::CHOSEN.0;
 
     /// The `K` smallest of `t`, in order: the network run on the long tuple.
     ///
@@ -250,69 +254,77 @@ impl<const N: usize, const K: usize> Selection<N, K> {
     /// - up to [`UNROLLED`] comparators (the 2D networks, the 3D one for F1): written out one by
     ///   one, straight-line code with constant slots, kept in registers where they fit;
     /// - an insertion network ([`Network::selects_by_insertion`]; the 3D and 4D ones for F2 and
-    ///   beyond): its comparators in their order, as a loop over the inserted slots. The `K`
-    ///   best stay in registers and the other slots are only read: the same bits as the
-    ///   layers, at a fraction of their cost in loads and stores (a layer loop took 70% of a 3D
-    ///   F2 render);
+    ///   beyond): its comparators in their order, as a loop of [`insert`]s of the further
+    ///   slots. The `K` best stay in registers and the other slots are only read: the same
+    ///   bits as the layers, at a fraction of their cost in loads and stores (a layer loop took
+    ///   70% of a 3D F2 render);
     /// - any other: layer by layer, as a loop, which keeps its code (and compile time) small.
     #[inline(always)]
     #[must_use]
     pub fn apply<R: Real, T: Keyed<R>>(t: Tuple<T, N>) -> [T; K] {
         const { assert!(K <= N, "a selection keeps at most its inputs") };
-        if const { Self::NETWORK.count <= UNROLLED } {
-            let mut t = t;
-            /// Comparator `c` of the network, if it has one, with its slots as constants.
-            macro_rules! unrolled {
-                ($($c:literal)*) => {
-                    $(
-                        if const { $c < Self::NETWORK.count } {
-                            let (i, j) = const { Self::NETWORK.pairs[$c] };
-                            (t.0[i as usize], t.0[j as usize]) = compare(t.0[i as usize], t.0[j as usize]);
-                        }
-                    )*
-                };
-            }
-            unrolled!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
-            array(
-                #[inline(always)]
-                |k| t.0[k],
-            )
-        } else if const { Network::selects_by_insertion(N, K) } {
+        if const { Self::NETWORK.count > UNROLLED && Self::CHOSEN.1 } {
             let mut best = Selection::<K, K>::apply(Tuple::from_fn(
                 #[inline(always)]
                 |i| t.0[i],
             ));
             for &slot in &t.0[K..] {
-                // Comparator (K - 1, m), whose loser is never read again, then (i - 1, i) for
-                // i from K - 1 down to 1.
-                (best[K - 1], _) = compare(best[K - 1], slot);
-                for i in (1..K).rev() {
-                    (best[i - 1], best[i]) = compare(best[i - 1], best[i]);
-                }
+                insert(&mut best, slot);
             }
-            best
+            return best;
+        }
+        let mut t = t;
+        if const { Self::NETWORK.count <= UNROLLED } {
+            /// Comparator `c` of the network, if it has one, with its slots as constants.
+            macro_rules! unrolled {
+                ($($c:literal)*) => {
+                    $(
+                        if const { $c < Self::NETWORK.count } {
+                            compare_at(&mut t, const { Self::NETWORK.pairs[$c] });
+                        }
+                    )*
+                };
+            }
+            unrolled!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
         } else {
-            let mut t = t;
             let net = &Self::NETWORK;
             for l in 0..net.depth {
-                for &(i, j) in net.layer(l) {
-                    (t.0[i as usize], t.0[j as usize]) = compare(t.0[i as usize], t.0[j as usize]);
+                for &pair in net.layer(l) {
+                    compare_at(&mut t, pair);
                 }
             }
-            array(
-                #[inline(always)]
-                |k| t.0[k],
-            )
         }
+        array(
+            #[inline(always)]
+            |k| t.0[k],
+        )
     }
 }
 
-/// One comparator: the pair `(lo, hi)` in order, swapped where the high slot's key is below
-/// the low's.
+/// Inserts `c` into the sorted `best`, dropping the largest: the insertion network's
+/// comparators for one further slot, `(K - 1, c)` (whose loser is never read again) and then
+/// `(i - 1, i)` for `i` from `K - 1` down to 1. Of equal keys, the earlier stays in front.
+#[inline(always)]
+pub fn insert<R: Real, T: Keyed<R>, const K: usize>(best: &mut [T; K], c: T) {
+    (best[K - 1], _) = compare(best[K - 1], c);
+    for i in (1..K).rev() {
+        (best[i - 1], best[i]) = compare(best[i - 1], best[i]);
+    }
+}
+
+/// One comparator on a pair of values: `(lo, hi)` in order, swapped where the high one's key
+/// is below the low one's.
 #[inline(always)]
 fn compare<R: Real, T: Keyed<R>>(lo: T, hi: T) -> (T, T) {
     let swap = hi.key().lt(lo.key());
     (T::select(swap, hi, lo), T::select(swap, lo, hi))
+}
+
+/// One comparator on slots `(i, j)` of a tuple, in place.
+#[inline(always)]
+fn compare_at<R: Real, T: Keyed<R>, const N: usize>(t: &mut Tuple<T, N>, (i, j): (u8, u8)) {
+    let (i, j) = (i as usize, j as usize);
+    (t.0[i], t.0[j]) = compare(t.0[i], t.0[j]);
 }
 
 /// The most comparators a network may have to be written out by [`Selection::apply`] (the 2D
@@ -427,6 +439,21 @@ mod tests {
         up_to_four::<27>(3);
         up_to_four::<81>(4);
         check_random::<16, 16>(5);
+    }
+
+    #[test]
+    fn insert_keeps_the_k_best_in_order_and_equal_keys_in_arrival_order() {
+        let tagged = |key, tag| Tagged { key, tag };
+        let seen = |best: &[Tagged; 3]| best.map(|c| (c.key, c.tag));
+        let mut best = [tagged(1.0, 0), tagged(3.0, 1), tagged(3.0, 2)];
+        insert(&mut best, tagged(2.0, 3));
+        assert_eq!(seen(&best), [(1.0, 0), (2.0, 3), (3.0, 1)]);
+        insert(&mut best, tagged(2.0, 4));
+        assert_eq!(seen(&best), [(1.0, 0), (2.0, 3), (2.0, 4)]);
+        insert(&mut best, tagged(2.0, 5));
+        assert_eq!(seen(&best), [(1.0, 0), (2.0, 3), (2.0, 4)], "a tie with the last is dropped");
+        insert(&mut best, tagged(0.5, 6));
+        assert_eq!(seen(&best), [(0.5, 6), (1.0, 0), (2.0, 3)]);
     }
 
     #[test]

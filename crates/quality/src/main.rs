@@ -2,14 +2,17 @@
 //! study into `OUT` (default `docs/quality`): `README.md` and its PNGs. `--quick` takes fewer
 //! samples, for a look in seconds.
 //!
-//! `worley-quality [OUT] --dieharder [--all]` runs dieharder instead, on every hash and stream,
-//! into `OUT/dieharder.md`: its 14 fast tests (about half an hour here), or with `--all` the
-//! whole battery (many hours; the 14 fast tests on every stream first). Each finished test is
-//! kept in `OUT/dieharder/`, so a stopped run goes on where it stopped, and the table is
+//! `worley-quality [OUT] --dieharder [--all] [--jobs N]` runs dieharder instead, on every hash
+//! and stream, into `OUT/dieharder.md`: its 14 fast tests (about half an hour here), or with
+//! `--all` the whole battery (many hours; the 14 fast tests on every stream first). `N` runs go
+//! at once (default: one per core; each dieharder run is single-threaded). Each finished test
+//! is kept in `OUT/dieharder/`, so a stopped run goes on where it stopped, and the table is
 //! rewritten after every test.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::Context;
@@ -35,14 +38,22 @@ struct Sizes {
 }
 
 fn main() -> anyhow::Result<()> {
-    const USAGE: &str = "usage: worley-quality [OUT] [--quick] | worley-quality [OUT] --dieharder [--all]  (OUT defaults to docs/quality)";
-    let (mut quick, mut run_dieharder, mut all, mut out) =
-        (false, false, false, PathBuf::from("docs/quality"));
-    for arg in std::env::args().skip(1) {
+    const USAGE: &str = "usage: worley-quality [OUT] [--quick] | worley-quality [OUT] --dieharder [--all] [--jobs N]  (OUT defaults to docs/quality)";
+    let (mut quick, mut run_dieharder, mut all, mut jobs, mut out) =
+        (false, false, false, None, PathBuf::from("docs/quality"));
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
         match arg.as_str() {
             "--quick" => quick = true,
             "--dieharder" => run_dieharder = true,
             "--all" => all = true,
+            "--jobs" => match args.next().and_then(|n| n.parse::<usize>().ok()).filter(|&n| n > 0) {
+                Some(n) => jobs = Some(n),
+                None => {
+                    eprintln!("worley-quality: --jobs takes a whole number of runs, 1 or more\n{USAGE}");
+                    std::process::exit(2);
+                }
+            },
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -54,13 +65,14 @@ fn main() -> anyhow::Result<()> {
             dir => out = PathBuf::from(dir),
         }
     }
-    if all && !run_dieharder || quick && run_dieharder {
-        eprintln!("worley-quality: --all goes with --dieharder, --quick without it\n{USAGE}");
+    if (all || jobs.is_some()) && !run_dieharder || quick && run_dieharder {
+        eprintln!("worley-quality: --all and --jobs go with --dieharder, --quick without it\n{USAGE}");
         std::process::exit(2);
     }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot make {}", out.display()))?;
     if run_dieharder {
-        return dieharder_tables(&out, &if all { dieharder::battery() } else { dieharder::quick() });
+        let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+        return dieharder_tables(&out, &if all { dieharder::battery() } else { dieharder::quick() }, jobs);
     }
     let sizes = if quick {
         Sizes { words: 1 << 22, trials: 4_000, samples: 100_000, images: 2, exactness: 20_000 }
@@ -151,7 +163,9 @@ fn dieharder_pairs() -> impl Iterator<Item = (CellHash, Bits)> {
     [(CellHash::Pcg3d, Bits::Top24)].into_iter().chain(CellHash::ALL.iter().map(|&h| (h, Bits::Whole)))
 }
 
-fn dieharder_tables(out: &Path, runs: &[Run]) -> anyhow::Result<()> {
+/// Runs the dieharder `runs` on every hash and stream not yet logged, `jobs` at a time, and
+/// rewrites the table after each.
+fn dieharder_tables(out: &Path, runs: &[Run], jobs: usize) -> anyhow::Result<()> {
     anyhow::ensure!(dieharder::available(), "dieharder is not installed (apt-get install dieharder)");
     let t = step("dieharder (slow; stop it at any time, a rerun goes on where it stopped)");
     let dir = out.join("dieharder");
@@ -174,26 +188,44 @@ fn dieharder_tables(out: &Path, runs: &[Run]) -> anyhow::Result<()> {
     // The fast tests on every stream first, so the table covers every stream early.
     let quick = dieharder::quick();
     let (fast, slow): (Vec<Run>, Vec<Run>) = runs.iter().copied().partition(|r| quick.contains(r));
-    for group in [fast, slow] {
-        for i in 0..logs.len() {
-            for &n in &group {
-                let (hash, bits, stream, log) = &mut logs[i];
-                if log.has(n) {
-                    continue;
-                }
-                let started = Instant::now();
-                let lines = dieharder::run(*hash, *stream, *bits, n)?;
-                log.record(n, &lines)?;
+    let todo: Vec<(usize, Run)> = [fast, slow]
+        .iter()
+        .flat_map(|group| (0..logs.len()).flat_map(move |i| group.iter().map(move |&n| (i, n))))
+        .filter(|&(i, n)| !logs[i].3.has(n))
+        .collect();
+    let keys: Vec<(CellHash, Bits, Stream)> = logs.iter().map(|(h, b, s, _)| (*h, *b, *s)).collect();
+    let logs = Mutex::new(logs);
+    let next = AtomicUsize::new(0);
+    // Each worker takes the next run to do; after a failure, the others stop after their own.
+    let work = || -> anyhow::Result<()> {
+        while let Some(&(i, n)) = todo.get(next.fetch_add(1, Ordering::Relaxed)) {
+            let (hash, bits, stream) = keys[i];
+            let started = Instant::now();
+            let done = dieharder::run(hash, stream, bits, n).map_err(anyhow::Error::from).and_then(|lines| {
+                let mut logs = logs.lock().map_err(|_| anyhow::anyhow!("a dieharder worker failed"))?;
+                logs[i].3.record(n, &lines)?;
                 eprintln!(
                     "  {} {bits:?} {}: {n} in {:.0} s",
                     hash.name(),
                     stream.name(),
                     started.elapsed().as_secs_f64()
                 );
-                write_dieharder_table(out, &logs_view(&logs))?;
+                write_dieharder_table(out, &logs_view(&logs))
+            });
+            if done.is_err() {
+                next.store(todo.len(), Ordering::Relaxed);
+                return done;
             }
         }
-    }
+        Ok(())
+    };
+    std::thread::scope(|s| {
+        let workers: Vec<_> = (0..jobs.min(todo.len()).max(1)).map(|_| s.spawn(work)).collect();
+        workers.into_iter().try_for_each(|w| {
+            w.join().unwrap_or_else(|_| Err(anyhow::anyhow!("a dieharder worker panicked")))
+        })
+    })?;
+    let logs = logs.into_inner().map_err(|_| anyhow::anyhow!("a dieharder worker failed"))?;
     write_dieharder_table(out, &logs_view(&logs))?;
     eprintln!("  {:.0} s", t.elapsed().as_secs_f64());
     Ok(())
@@ -208,7 +240,7 @@ fn logs_view(logs: &[(CellHash, Bits, Stream, Log)]) -> Vec<Entry<'_>> {
 fn write_dieharder_table(out: &Path, runs: &[Entry<'_>]) -> anyhow::Result<()> {
     let mut md = String::from(
         "# dieharder on the cell hashes\n\nEach hash's words along each stream (see the README), read by \
-         `dieharder -g 200 -d N` (raw words on standard input), one run at a time; made by `cargo run \
+         `dieharder -g 200 -d N` (raw words on standard input), one test to a run; made by `cargo run \
          --release -p worley-quality -- --dieharder --all` (the raw results are in `dieharder/`). P = \
          passed, W = weak (p below 0.005 or above 0.995: expected about once in a hundred), F = failed \
          (p below 1e-6 or above 1 - 1e-6). Runs: of the 79 that make dieharder's whole battery as `-a` \

@@ -41,7 +41,10 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub fn key<R: Real, const D: usize>(self, d: Tuple<R, D>) -> R {
-        if D == 1 { self.share(d.0[0]) } else { self.key_with_rest(d.0[0], self.rest_key(d)) }
+        self.joined_by::<R, D>(
+            #[inline(always)]
+            |a| self.share(d.0[a]),
+        )
     }
 
     /// The key of an offset whose axes' shares ([`Metric::share`]) are `shares`: bit for bit
@@ -49,17 +52,22 @@ impl Metric {
     #[inline(always)]
     #[must_use]
     pub(crate) fn joined<R: Real, const D: usize>(self, shares: Tuple<R, D>) -> R {
+        self.joined_by::<R, D>(
+            #[inline(always)]
+            |a| shares.0[a],
+        )
+    }
+
+    /// The shares `share(a)` of all `D` axes joined: the other axes' first
+    /// ([`Metric::rest_key`]'s order), then axis 0's, or axis 0's alone in 1D. The one shape
+    /// of every key.
+    #[inline(always)]
+    fn joined_by<R: Real, const D: usize>(self, share: impl Fn(usize) -> R + Copy) -> R {
         if D == 1 {
-            shares.0[0]
-        } else {
-            self.join(
-                shares.0[0],
-                self.rest_joined::<R, D>(
-                    #[inline(always)]
-                    |a| shares.0[a],
-                ),
-            )
+            return share(0);
         }
+        let rest = self.rest_joined::<R, D>(share);
+        self.join(share(0), rest)
     }
 
     /// The joined shares of axes 1.. of offset `d` (`D` at least 2): the part of its key that

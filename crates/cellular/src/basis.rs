@@ -289,7 +289,22 @@ pub(crate) fn half_past<R: Real>(of: R) -> R {
 /// path computes a delta by, so that their bits agree.
 #[inline(always)]
 pub(crate) fn delta_along<R: Real>(jittered: R, centre: R, local: R) -> R {
-    (jittered + centre) - local
+    delta_from(placed_along(jittered, centre), local)
+}
+
+/// Where a feature point lies along one axis from the sample's cell: its jittered offset in
+/// its cell plus that cell's centre. The first step of [`delta_along`], which region tables
+/// take once per cell.
+#[inline(always)]
+pub(crate) fn placed_along<R: Real>(jittered: R, centre: R) -> R {
+    jittered + centre
+}
+
+/// Feature point minus sample along one axis, from where the point lies ([`placed_along`]) and
+/// the sample's local offset: the second step of [`delta_along`].
+#[inline(always)]
+pub(crate) fn delta_from<R: Real>(placed: R, local: R) -> R {
+    placed - local
 }
 
 /// The constant `offset` as the offset tuples [`feature`] takes: integers and floats.

@@ -1,16 +1,17 @@
 //! Rendering a region band by band, each cell's feature point made once.
 //!
-//! Along a row of a region (axis 0 varies, the other axes are fixed) neighbouring samples
-//! share their cells, and the per-point search hashes the same cells again and again. The
-//! renderer takes the rows in bands (one task each); for rows in the same cells along the
-//! other axes it hashes every cell they can reach once, 16 at a time, into a [`Table`], and per
-//! row it computes each entry's share of the key along the other axes, which is the same for
-//! every sample of the row ([`Metric::rest_key`]). Each chunk of up to 16 samples in one cell
-//! then builds a candidate from two broadcasts (its axis-0 offset and that share) and its lanes'
-//! axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where a
-//! chunk needs them. Every row of a region is cut into the same chunks, so the chunks' cells and
-//! lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made in 1D to 3D
-//! with AVX2 or AVX-512, where they pay for their code.
+//! Along a row of a region (axis 0 varies, the other axes are fixed) neighbouring samples share
+//! their cells, and the per-point search hashes the same cells again and again. The renderer takes
+//! the rows in bands (one task each); for rows in the same cells along the other axes it hashes
+//! every cell they can reach once, 16 at a time, into a [`Table`], and per row it computes each
+//! entry's share of the key along the other axes, which is the same for every sample of the row
+//! ([`Metric::rest_key`]). Each chunk of up to 16 samples in one cell then builds a candidate from
+//! two broadcasts (where the point lies along axis 0 from the chunk's cell, and that share) and its
+//! lanes' axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where
+//! a chunk needs them. The base block's candidates are gathered into one record per cell, so that a
+//! chunk finds them all in one place. Every row of a region is cut into the same chunks, so the
+//! chunks' cells and lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made
+//! in 1D to 3D with AVX2 or AVX-512, where they pay for their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
@@ -25,8 +26,8 @@ use worley_shade::lanes::LANES;
 use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatch, dispatch_wide};
 
 use crate::basis::{
-    Candidate, Lattice, block_offset, block_offsets, block_radius, cell_point, delta_along, distances_ids,
-    half_past, nearest_ids, select,
+    Candidate, Lattice, block_offset, block_offsets, block_radius, cell_point, delta_along, delta_from,
+    distances_ids, half_past, nearest_ids, placed_along, select,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
@@ -271,8 +272,8 @@ fn put<T: Copy>(out: &mut [MaybeUninit<T>], v: &[T]) {
 /// The feature points of every cell a row's chunks can draw on, for the rows in one cell along
 /// the other axes: along axis 0 from `radius` cells before the row's first cell to `radius`
 /// after its last, one line for each offset of the other axes within `radius` (the base block,
-/// and the exact search's ring where it has one); and, for the row being rendered, each entry's
-/// share of the key along the other axes.
+/// and the exact search's ring where it has one); for the row being rendered, each entry's
+/// share of the key along the other axes; and the same, for the base block, gathered per cell.
 struct Table<const D: usize, const N: usize> {
     /// How far the table reaches from a chunk's cell along every axis: the base block's
     /// radius, or the exact search's where it looks further.
@@ -295,8 +296,15 @@ struct Table<const D: usize, const N: usize> {
     offset_at: [usize; N],
     /// Per candidate, the index of its id and key share for a chunk in the row's first cell.
     id_at: [usize; N],
-    /// Per candidate, its axis-0 cell offset plus one half, as the per-point search adds it.
-    half: [F32x16; N],
+    /// Per cell of the row (from its first), the base block's candidates in block order: where
+    /// each feature point lies along axis 0 from the cell ([`placed_along`]). A record per cell,
+    /// so that a chunk finds its candidates with one bounds check, not one per candidate.
+    placed: Vec<[f32; N]>,
+    /// Per cell of the row, the base block's candidates' ids.
+    cell_ids: Vec<[u32; N]>,
+    /// Per cell of the row, the base block's candidates' key shares along the other axes
+    /// ([`Table::rest`]'s entries), for the row being rendered (zeros in 1D).
+    cell_rest: Vec<[f32; N]>,
 }
 
 impl<const D: usize, const N: usize> Table<D, N> {
@@ -306,7 +314,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
     fn new(radius: u32, (first, last): (u32, u32)) -> Self {
         let radius = (radius as i32).max(block_radius(D, N));
         let offsets = const { block_offsets::<D, N>() };
-        let entries = last.wrapping_sub(first) as usize + 1 + 2 * radius as usize;
+        let cells = last.wrapping_sub(first) as usize + 1;
+        let entries = cells + 2 * radius as usize;
         let width = entries.div_ceil(LANES) * LANES;
         let lines = (2 * radius as usize + 1).pow(D as u32 - 1);
         let mut table = Table {
@@ -321,7 +330,9 @@ impl<const D: usize, const N: usize> Table<D, N> {
             rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
             offset_at: [0; N],
             id_at: [0; N],
-            half: array(|n| half_past(F32x16::splat(offsets[n][0] as f32))),
+            placed: vec![[0.0; N]; cells],
+            cell_ids: vec![[0; N]; cells],
+            cell_rest: vec![[0.0; N]; cells],
         };
         for (n, o) in offsets.iter().enumerate() {
             (table.offset_at[n], table.id_at[n]) = table.at(o);
@@ -362,6 +373,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 self.ids[m * width + e..m * width + e + LANES].copy_from_slice(&id.0);
             }
         }
+        let offsets = const { block_offsets::<D, N>() };
+        let half: [f32; N] = array(|n| half_past(offsets[n][0] as f32));
+        gather(&mut self.placed, &self.offsets, &self.offset_at, |n, o| placed_along(o, half[n]));
+        gather(&mut self.cell_ids, &self.ids, &self.id_at, |_, id| id);
     }
 
     /// Computes every entry's key share along the other axes for the row at `local` there:
@@ -389,18 +404,16 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&metric.rest_key(d).0);
             }
         }
+        gather(&mut self.cell_rest, &self.rest, &self.id_at, |_, r| r);
     }
 
-    /// The key of the entry whose axis-0 offset is at `offset_at` and key share at `id_at`,
-    /// for lanes at `local0` along axis 0, its cell's centre `half` from theirs.
+    /// The key of a feature point that lies at `placed` along axis 0 from the cell of lanes at
+    /// `local0` ([`placed_along`]), whose key share along the other axes is `rest` (unused in
+    /// 1D).
     #[inline(always)]
-    fn key(&self, metric: Metric, offset_at: usize, half: F32x16, id_at: usize, local0: F32x16) -> F32x16 {
-        let d0 = delta_along(F32x16::splat(self.offsets[offset_at]), half, local0);
-        if D == 1 {
-            metric.key(Tuple([d0]))
-        } else {
-            metric.key_with_rest(d0, F32x16::splat(self.rest[id_at]))
-        }
+    fn key(metric: Metric, placed: f32, rest: f32, local0: F32x16) -> F32x16 {
+        let d0 = delta_from(F32x16::splat(placed), local0);
+        if D == 1 { metric.key(Tuple([d0])) } else { metric.key_with_rest(d0, F32x16::splat(rest)) }
     }
 
     /// The `K` nearest of the chunk of samples at `local` in cells `cell`, all in one cell:
@@ -414,6 +427,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
         local: Tuple<F32x16, D>,
     ) -> [(F32x16, U32x16); K] {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
+        let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], &self.cell_rest[at]);
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let cands: Tuple<Candidate<F32x16>, N> = plan.metric.chosen(
             #[inline(always)]
@@ -421,9 +435,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 Tuple::from_fn(
                     #[inline(always)]
                     |n| {
-                        let id_at = at + self.id_at[n];
-                        let key = self.key(metric, at + self.offset_at[n], self.half[n], id_at, local.0[0]);
-                        Candidate::new(key, U32x16::splat(self.ids[id_at]))
+                        Candidate::new(
+                            Self::key(metric, placed[n], rest[n], local.0[0]),
+                            U32x16::splat(ids[n]),
+                        )
                     },
                 )
             },
@@ -436,12 +451,33 @@ impl<const D: usize, const N: usize> Table<D, N> {
             #[inline(always)]
             |o| {
                 let (offset_at, id_at) = self.at(&o);
-                let half = half_past(F32x16::splat(o[0] as f32));
-                let key = self.key(plan.metric, at + offset_at, half, at + id_at, local.0[0]);
-                Candidate::new(key, U32x16::splat(self.ids[at + id_at]))
+                let (offset_at, id_at) = (at + offset_at, at + id_at);
+                let placed = placed_along(self.offsets[offset_at], half_past(o[0] as f32));
+                let rest = if D == 1 { 0.0 } else { self.rest[id_at] };
+                Candidate::new(
+                    Self::key(plan.metric, placed, rest, local.0[0]),
+                    U32x16::splat(self.ids[id_at]),
+                )
             },
         );
         distances_ids(plan.metric, &best)
+    }
+}
+
+/// Fills the per-cell records `records` from the table array `entries`, where candidate `n`'s
+/// entry for the row's first cell is at `at[n]` (and the next cell's at the next index), each
+/// value `v` as `f(n, v)`: candidate by candidate, so that each reads one run of `entries`.
+fn gather<T: Copy, U, const N: usize>(
+    records: &mut [[U; N]],
+    entries: &[T],
+    at: &[usize; N],
+    f: impl Fn(usize, T) -> U,
+) {
+    let cells = records.len();
+    for (n, &start) in at.iter().enumerate() {
+        for (record, &v) in records.iter_mut().zip(&entries[start..start + cells]) {
+            record[n] = f(n, v);
+        }
     }
 }
 

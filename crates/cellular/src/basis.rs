@@ -601,7 +601,7 @@ pub(crate) const fn block_offsets<const D: usize, const N: usize>() -> [[i32; D]
 
 /// The centres of the base block's cells from the sample's cell, [`half_past`] of each offset
 /// of [`block_offsets`] (the same bits: small integers and halves are exact in `f32`).
-const fn block_centres<const D: usize, const N: usize>() -> [[f32; D]; N] {
+pub(crate) const fn block_centres<const D: usize, const N: usize>() -> [[f32; D]; N] {
     let offsets = block_offsets::<D, N>();
     let mut out = [[0.0; D]; N];
     let mut n = 0;

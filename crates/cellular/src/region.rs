@@ -26,8 +26,8 @@ use worley_shade::lanes::LANES;
 use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatch, dispatch_wide};
 
 use crate::basis::{
-    Candidate, Lattice, block_offset, block_offsets, block_radius, cell_point, delta_along, delta_from,
-    distances_ids, half_past, nearest_ids, placed_along, select,
+    Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, cell_point, delta_along,
+    delta_from, distances_ids, half_past, nearest_ids, placed_along, select,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
@@ -373,9 +373,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 self.ids[m * width + e..m * width + e + LANES].copy_from_slice(&id.0);
             }
         }
-        let offsets = const { block_offsets::<D, N>() };
-        let half: [f32; N] = array(|n| half_past(offsets[n][0] as f32));
-        gather(&mut self.placed, &self.offsets, &self.offset_at, |n, o| placed_along(o, half[n]));
+        let centres = const { block_centres::<D, N>() };
+        gather(&mut self.placed, &self.offsets, &self.offset_at, |n, o| placed_along(o, centres[n][0]));
         gather(&mut self.cell_ids, &self.ids, &self.id_at, |_, id| id);
     }
 

@@ -4,7 +4,8 @@
 //! They carry no intrinsics: the instruction set is chosen by the function they are inlined
 //! into. [`dispatch`] runs a [`LaneKernel`] inside a function compiled for AVX-512 or AVX2 when
 //! the CPU has it (checked once, at run time), or for the baseline target otherwise, so a binary
-//! built without `-C target-cpu` still uses the widest vectors the machine offers.
+//! built without `-C target-cpu` still uses the widest vectors the machine offers. (Builds with
+//! debug assertions, the dev and test profiles, compile and run the baseline copy only.)
 //!
 //! Why not `wide` or `pulp`? `wide` picks its intrinsics with `cfg(target_feature)` at compile
 //! time, so a portable build would run SSE2 only. `pulp` dispatches at run time but spells every
@@ -322,8 +323,12 @@ impl Isa {
 
     /// The instruction set [`dispatch`] uses: [`Isa::detect`], lowered by the environment
     /// variable `WORLEY_ISA` (`baseline`, `avx2`, `avx512`) if set; never above what the CPU has.
+    /// Always the baseline in builds with debug assertions (see [`dispatch`]).
     #[must_use]
     pub fn active() -> Isa {
+        if !WIDE_COPIES {
+            return Isa::Baseline;
+        }
         static ACTIVE: OnceLock<Isa> = OnceLock::new();
         *ACTIVE.get_or_init(|| {
             let best = Isa::detect();
@@ -337,20 +342,46 @@ impl Isa {
     }
 }
 
+/// Whether [`dispatch`] and [`dispatch_wide`] compile kernels for AVX2 and AVX-512 beside the
+/// baseline: in builds without debug assertions (the release and bench profiles). The dev and
+/// test profiles build the large kernels at opt-levels where LLVM does not vectorize (below 2),
+/// so each wide copy was another scalar copy: about 60% of the compile time of the test build's
+/// two largest crates (see the workspace's `Cargo.toml`), for no speed. Those builds run every
+/// kernel on the baseline.
+/// [`dispatch_on`] compiles every copy in every build.
+const WIDE_COPIES: bool = !cfg!(debug_assertions);
+
 /// Runs `kernel` compiled for [`Isa::active`].
 #[inline]
 pub fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
-    dispatch_on(Isa::active(), kernel)
+    dispatch_wide(kernel).unwrap_or_else(LaneKernel::run)
 }
 
 /// Runs `kernel` compiled for [`Isa::active`] if that is AVX2 or AVX-512, or gives it back
 /// unrun: for kernels worth their code only with wide vectors. No baseline copy of the kernel
-/// is compiled.
+/// is compiled, except in builds with debug assertions, which compile that copy only and run
+/// it here (so that their tests run these kernels too).
 #[inline]
 pub fn dispatch_wide<K: LaneKernel>(kernel: K) -> Result<K::Output, K> {
+    #[cfg(debug_assertions)]
+    return Ok(kernel.run());
+    #[cfg(not(debug_assertions))]
+    return run_wide_on(Isa::active(), kernel);
+}
+
+/// Runs `kernel` compiled for `isa`, or for the best instruction set below it that the CPU has.
+#[inline]
+pub fn dispatch_on<K: LaneKernel>(isa: Isa, kernel: K) -> K::Output {
+    run_wide_on(isa, kernel).unwrap_or_else(LaneKernel::run)
+}
+
+/// Runs `kernel` compiled for the best of AVX-512 and AVX2 at or below `isa` that the CPU has,
+/// or gives it back unrun if neither is.
+#[inline(always)]
+fn run_wide_on<K: LaneKernel>(isa: Isa, kernel: K) -> Result<K::Output, K> {
     #[cfg(target_arch = "x86_64")]
     {
-        let isa = Isa::active();
+        let isa = isa.min(Isa::detect());
         if isa == Isa::Avx512 {
             // SAFETY: the CPU supports every feature `run_avx512` enables (checked by detect).
             return Ok(unsafe { x86::run_avx512(kernel) });
@@ -360,26 +391,8 @@ pub fn dispatch_wide<K: LaneKernel>(kernel: K) -> Result<K::Output, K> {
             return Ok(unsafe { x86::run_avx2(kernel) });
         }
     }
-    Err(kernel)
-}
-
-/// Runs `kernel` compiled for `isa`, or for the best instruction set below it that the CPU has.
-#[inline]
-pub fn dispatch_on<K: LaneKernel>(isa: Isa, kernel: K) -> K::Output {
-    #[cfg(target_arch = "x86_64")]
-    {
-        let isa = isa.min(Isa::detect());
-        if isa == Isa::Avx512 {
-            // SAFETY: the CPU supports every feature `run_avx512` enables (checked by detect).
-            return unsafe { x86::run_avx512(kernel) };
-        }
-        if isa == Isa::Avx2 {
-            // SAFETY: as above, for AVX2 and FMA.
-            return unsafe { x86::run_avx2(kernel) };
-        }
-    }
     let _ = isa;
-    kernel.run()
+    Err(kernel)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -459,8 +472,8 @@ mod tests {
             }
         }
         match dispatch_wide(Twice(1.5)) {
-            Ok(v) => assert!(Isa::active() != Isa::Baseline && v == 3.0),
-            Err(Twice(x)) => assert!(Isa::active() == Isa::Baseline && x == 1.5),
+            Ok(v) => assert!((Isa::active() != Isa::Baseline || !WIDE_COPIES) && v == 3.0),
+            Err(Twice(x)) => assert!(Isa::active() == Isa::Baseline && WIDE_COPIES && x == 1.5),
         }
     }
 

@@ -45,8 +45,10 @@
 //! ## Why these choices
 //!
 //! - **Lane type.** [`F32x16`] is a plain 16-element array, dispatched at run time to
-//!   AVX-512 or AVX2 by [`dispatch`]; see [`lanes`] for why neither `wide` (instruction set
-//!   fixed at compile time) nor `pulp` (a second operation vocabulary) was used.
+//!   AVX-512 or AVX2 by [`dispatch`] (in builds without debug assertions; the dev and test
+//!   profiles compile the baseline copy only); see [`lanes`] for why neither `wide`
+//!   (instruction set fixed at compile time) nor `pulp` (a second operation vocabulary) was
+//!   used.
 //! - **Lazy select.** [`Real::lazy_select`] is the one structured construct: a region
 //!   evaluated only where some lane needs it, with exactly `select`'s result. The exact
 //!   cellular search uses it so that only rare samples pay for a wider search.

@@ -13,7 +13,7 @@ use crate::process::{Process, Sampler, at_random_points};
 /// Means and variances of F1 and F2, with the standard errors of the means.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Moments {
-    /// E[F1], E[F2].
+    /// The means of F1 and F2.
     pub mean: [f64; 2],
     /// Var F1, Var F2.
     pub variance: [f64; 2],

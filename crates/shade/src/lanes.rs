@@ -12,8 +12,9 @@
 //! operation through its own `Simd` trait, a second vocabulary beside [`Real`]. Plain arrays
 //! inside a `#[target_feature]` function give LLVM everything it needs to emit 512-bit code
 //! (measured here: within a few percent of intrinsics for this workload), keep one vocabulary,
-//! and make every lane operation the same [`crate::sem`] function the scalar path uses, so the
-//! lanes agree with scalar `f32` bit for bit on every instruction set.
+//! and make every lane operation the same function of the private `sem` module (one definition
+//! per operation) that the scalar path uses, so the lanes agree with scalar `f32` bit for bit on
+//! every instruction set.
 
 use std::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Neg, Not, Sub};
 use std::sync::OnceLock;

@@ -348,7 +348,9 @@ impl Isa {
 /// test profiles build the large kernels at opt-levels where LLVM does not vectorize (below 2),
 /// so each wide copy was another scalar copy: about 60% of the compile time of the test build's
 /// two largest crates (see the workspace's `Cargo.toml`), for no speed. Those builds run every
-/// kernel on the baseline.
+/// kernel on the baseline. (Unoptimized, the wide copy also doubled the stack a kernel needs:
+/// it was called from the function holding the baseline copy, whose frame is as large, and the
+/// materials' kernels overflowed a 2 MB thread stack.)
 /// [`dispatch_on`] compiles every copy in every build.
 const WIDE_COPIES: bool = !cfg!(debug_assertions);
 

@@ -369,24 +369,28 @@ pub fn dispatch_wide<K: LaneKernel>(kernel: K) -> Result<K::Output, K> {
     #[cfg(debug_assertions)]
     return Ok(kernel.run());
     #[cfg(not(debug_assertions))]
-    return run_wide_on(Isa::active(), kernel);
+    // SAFETY: `Isa::active` is never above what the CPU has.
+    return unsafe { run_wide_on(Isa::active(), kernel) };
 }
 
 /// Runs `kernel` compiled for `isa`, or for the best instruction set below it that the CPU has.
 #[inline]
 pub fn dispatch_on<K: LaneKernel>(isa: Isa, kernel: K) -> K::Output {
-    run_wide_on(isa, kernel).unwrap_or_else(LaneKernel::run)
+    // SAFETY: lowered to what the CPU has.
+    unsafe { run_wide_on(isa.min(Isa::detect()), kernel) }.unwrap_or_else(LaneKernel::run)
 }
 
-/// Runs `kernel` compiled for the best of AVX-512 and AVX2 at or below `isa` that the CPU has,
-/// or gives it back unrun if neither is.
+/// Runs `kernel` compiled for `isa` if that is AVX-512 or AVX2, or gives it back unrun.
+///
+/// # Safety
+/// The CPU must support `isa` ([`Isa::detect`] at or above it).
 #[inline(always)]
-fn run_wide_on<K: LaneKernel>(isa: Isa, kernel: K) -> Result<K::Output, K> {
+unsafe fn run_wide_on<K: LaneKernel>(isa: Isa, kernel: K) -> Result<K::Output, K> {
     #[cfg(target_arch = "x86_64")]
     {
-        let isa = isa.min(Isa::detect());
         if isa == Isa::Avx512 {
-            // SAFETY: the CPU supports every feature `run_avx512` enables (checked by detect).
+            // SAFETY: the CPU supports AVX-512 (the caller's promise), every feature
+            // `run_avx512` enables.
             return Ok(unsafe { x86::run_avx512(kernel) });
         }
         if isa == Isa::Avx2 {

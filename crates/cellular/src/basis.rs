@@ -543,7 +543,19 @@ pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
     cands: Tuple<Candidate<R>, N>,
     ring: impl Fn([i32; D]) -> Candidate<R>,
 ) -> [Candidate<R>; K] {
-    let best = Selection::<N, K>::apply(cands);
+    settle(plan, jitter, local, Selection::<N, K>::apply(cands), ring)
+}
+
+/// The `K` best `best` of the base block, with an exact plan made final: the wider search
+/// where they are not provably the `K` nearest, taking the ring's candidates from `ring`.
+#[inline(always)]
+pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
+    plan: &Plan,
+    jitter: R,
+    local: Tuple<R, D>,
+    best: [Candidate<R>; K],
+    ring: impl Fn([i32; D]) -> Candidate<R>,
+) -> [Candidate<R>; K] {
     if plan.exact_radius <= plan.base_radius {
         return best;
     }

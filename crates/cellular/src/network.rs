@@ -8,7 +8,9 @@
 //!
 //! Networks are built by `const fn`s, so the one the search uses is a compile-time constant
 //! ([`Selection`]): small ones compile to straight-line compare-and-blend code with every
-//! swizzle index known, larger ones to short loops ([`Selection::apply`]).
+//! swizzle index known, larger ones to short loops ([`Selection::apply`]). Where the network
+//! allows (a minimum, or an insertion network), [`Selection::streamed`] gives the same bits
+//! from candidates made one at a time, as the network takes them.
 //! [`Network::sorting`] is Batcher's odd-even merge sort (any length); [`Network::selection`]
 //! keeps only the comparators that decide the first `k` outputs, or uses `k` insertion passes
 //! when that is smaller. Both are checked by the 0-1 principle.
@@ -243,6 +245,36 @@ impl<const N: usize, const K: usize> Selection<N, K> {
     /// The network.
     pub const NETWORK: Network = Self::CHOSEN.0;
 
+    /// Whether [`Selection::streamed`] makes each candidate where the network takes it: for
+    /// `K = 1`, and for insertion networks.
+    pub const STREAMS: bool = K == 1 || Self::CHOSEN.1;
+
+    /// The `K` smallest of the `N` candidates that `candidate` makes, in order: the bits of
+    /// [`Selection::apply`] on them, ties included. Where the network [streams](Self::STREAMS),
+    /// each candidate is made where it enters, [`insert`]ed into the `K` best, so only those
+    /// are live at once: kernels keep them in registers instead of writing all `N` out first.
+    /// (For `K = 1` that is a running minimum. The network there is a tournament, not an
+    /// insertion network, but its comparators keep the lower slot on equal keys, so it too
+    /// keeps the first of equal keys.)
+    #[inline(always)]
+    #[must_use]
+    pub fn streamed<R: Real, T: Keyed<R>>(candidate: impl Fn(usize) -> T) -> [T; K] {
+        if const { !Self::STREAMS } {
+            return Self::apply(Tuple::from_fn(candidate));
+        }
+        // Not `from_fn(&candidate)`: with a closure passed by reference, rustc 1.95 left
+        // `<&F as FnMut>::call_mut` uninlined in such kernels, and the release link failed.
+        #[allow(clippy::redundant_closure)]
+        let mut best = Selection::<K, K>::apply(Tuple::from_fn(
+            #[inline(always)]
+            |i| candidate(i),
+        ));
+        for n in K..N {
+            insert(&mut best, candidate(n));
+        }
+        best
+    }
+
     /// The `K` smallest of `t`, in order: the network run on the long tuple.
     ///
     /// A layer of the network is the paper's pair of swizzles (the low slots and their
@@ -406,16 +438,32 @@ mod tests {
         }
     }
 
+    /// `N` keys with payloads (each its slot), key `key(bits, slot)` from a xorshift `state`.
+    fn tagged<const N: usize>(state: &mut u32, key: impl Fn(u32, usize) -> f32) -> Tuple<Tagged, N> {
+        Tuple::from_fn(|i| {
+            *state ^= *state << 13;
+            *state ^= *state >> 17;
+            *state ^= *state << 5;
+            Tagged { key: key(*state, i), tag: i as u32 }
+        })
+    }
+
+    /// `$check::<N, k>($seed)` for every `k` up to 4: networks written out or looped, as their
+    /// sizes say.
+    macro_rules! up_to_four {
+        ($check:ident, $n:literal, $seed:expr) => {
+            $check::<$n, 1>($seed);
+            $check::<$n, 2>($seed);
+            $check::<$n, 3>($seed);
+            $check::<$n, 4>($seed);
+        };
+    }
+
     fn check_random<const N: usize, const K: usize>(seed: u32) {
         let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
         for _ in 0..200 {
-            let t: Tuple<Tagged, N> = Tuple::from_fn(|i| {
-                state ^= state << 13;
-                state ^= state >> 17;
-                state ^= state << 5;
-                // Distinct keys, so the order (and so each payload's place) is unique.
-                Tagged { key: (state >> 8) as f32 + i as f32 / N as f32, tag: i as u32 }
-            });
+            // Distinct keys, so the order (and so each payload's place) is unique.
+            let t = tagged::<N>(&mut state, |bits, i| (bits >> 8) as f32 + i as f32 / N as f32);
             let out = Selection::<N, K>::apply::<f32, Tagged>(t);
             let mut want = t.0.to_vec();
             want.sort_by(|a, b| a.key.total_cmp(&b.key));
@@ -427,18 +475,43 @@ mod tests {
 
     #[test]
     fn networks_agree_with_slice_sort_on_random_keys_with_payloads() {
-        /// Every `k` up to 4 for `n` slots: written out or looped, as the network's size says.
-        fn up_to_four<const N: usize>(seed: u32) {
-            check_random::<N, 1>(seed);
-            check_random::<N, 2>(seed);
-            check_random::<N, 3>(seed);
-            check_random::<N, 4>(seed);
-        }
-        up_to_four::<5>(1);
-        up_to_four::<9>(2);
-        up_to_four::<27>(3);
-        up_to_four::<81>(4);
+        up_to_four!(check_random, 5, 1);
+        up_to_four!(check_random, 9, 2);
+        up_to_four!(check_random, 27, 3);
+        up_to_four!(check_random, 81, 4);
         check_random::<16, 16>(5);
+    }
+
+    /// `Selection::streamed` against `Selection::apply` on keys with many ties (four values),
+    /// payloads telling equal keys apart: the same candidates out, in the same order.
+    fn check_streamed<const N: usize, const K: usize>(seed: u32) {
+        let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
+        for _ in 0..500 {
+            let t = tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32);
+            let streamed = Selection::<N, K>::streamed::<f32, Tagged>(|n| t.0[n]);
+            let applied = Selection::<N, K>::apply::<f32, Tagged>(t);
+            let seen = |c: &[Tagged; K]| c.map(|c| (c.key, c.tag));
+            assert_eq!(seen(&streamed), seen(&applied), "n = {N}, k = {K}, keys {:?}", t.0.map(|c| c.key));
+        }
+    }
+
+    #[test]
+    fn streamed_selections_give_the_networks_bits_ties_included() {
+        check_streamed::<3, 1>(1);
+        check_streamed::<3, 2>(1);
+        check_streamed::<3, 3>(1);
+        up_to_four!(check_streamed, 5, 2);
+        up_to_four!(check_streamed, 9, 3);
+        up_to_four!(check_streamed, 27, 4);
+        up_to_four!(check_streamed, 81, 5);
+        // Where candidates are made as they enter: every minimum, and the insertion networks
+        // (2D and 3D F2, 3D F3 and F4), which the region renderer streams. (Checked when the
+        // test compiles.)
+        const {
+            assert!(Selection::<9, 1>::STREAMS && Selection::<27, 1>::STREAMS && Selection::<81, 1>::STREAMS);
+            assert!(Selection::<9, 2>::STREAMS && Selection::<27, 3>::STREAMS && Selection::<27, 4>::STREAMS);
+            assert!(!Selection::<9, 4>::STREAMS, "the pruned sort takes fewer comparators there");
+        }
     }
 
     #[test]

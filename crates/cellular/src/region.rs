@@ -15,10 +15,13 @@
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
-//! ([`Metric::key`] joins axis 0's share last for this), then runs the same search
-//! ([`select`]) over the same candidates in the same order, so every sample gets the per-point
-//! path's bits, ties included. Rows with fewer than 16 samples per cell (a spacing above 1/16
-//! cell), whose chunks would leave lanes idle, take the per-point path itself.
+//! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
+//! over the same candidates in the same order and the same exact search ([`settle`]), so every
+//! sample gets the per-point path's bits, ties included. Where the network allows, it runs
+//! [streamed](Selection::streamed): each candidate is made where the network takes it, and only
+//! the best `k` are live at once (all 27 of a 3D chunk spilled to the stack otherwise). Rows
+//! with fewer than 16 samples per cell (a spacing above 1/16 cell), whose chunks would leave
+//! lanes idle, take the per-point path itself.
 
 use std::mem::MaybeUninit;
 
@@ -27,10 +30,11 @@ use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatc
 
 use crate::basis::{
     Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, cell_point, delta_along,
-    delta_from, distances_ids, half_past, nearest_ids, placed_along, select,
+    delta_from, distances_ids, half_past, nearest_ids, placed_along, settle,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
+use crate::network::Selection;
 use crate::noise::Noise;
 
 /// Where a row of a region lies along the axes other than 0: the cell and the local offset
@@ -375,7 +379,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
         }
         let centres = const { block_centres::<D, N>() };
         gather(&mut self.placed, &self.offsets, &self.offset_at, |n, o| placed_along(o, centres[n][0]));
-        gather(&mut self.cell_ids, &self.ids, &self.id_at, |_, id| id);
+        gather_lines::<_, D, N>(&mut self.cell_ids, &self.ids, &self.id_at);
     }
 
     /// Computes every entry's key share along the other axes for the row at `local` there:
@@ -403,7 +407,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&metric.rest_key(d).0);
             }
         }
-        gather(&mut self.cell_rest, &self.rest, &self.id_at, |_, r| r);
+        gather_lines::<_, D, N>(&mut self.cell_rest, &self.rest, &self.id_at);
     }
 
     /// The key of a feature point that lies at `placed` along axis 0 from the cell of lanes at
@@ -413,6 +417,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
     fn key(metric: Metric, placed: f32, rest: f32, local0: F32x16) -> F32x16 {
         let d0 = delta_from(F32x16::splat(placed), local0);
         if D == 1 { metric.key(Tuple([d0])) } else { metric.key_with_rest(d0, F32x16::splat(rest)) }
+    }
+
+    /// The candidate with [`Table::key`] and cell id `id`.
+    #[inline(always)]
+    fn candidate(metric: Metric, placed: f32, rest: f32, id: u32, local0: F32x16) -> Candidate<F32x16> {
+        Candidate::new(Self::key(metric, placed, rest, local0), U32x16::splat(id))
     }
 
     /// The `K` nearest of the chunk of samples at `local` in cells `cell`, all in one cell:
@@ -428,35 +438,42 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], &self.cell_rest[at]);
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
-        let cands: Tuple<Candidate<F32x16>, N> = plan.metric.chosen(
-            #[inline(always)]
-            |metric| {
-                Tuple::from_fn(
-                    #[inline(always)]
-                    |n| {
-                        Candidate::new(
-                            Self::key(metric, placed[n], rest[n], local.0[0]),
-                            U32x16::splat(ids[n]),
-                        )
-                    },
-                )
-            },
-        );
-        let best = select::<F32x16, D, N, K>(
+        let best: [Candidate<F32x16>; K] = if Selection::<N, K>::STREAMS {
+            // Each candidate made where the network takes it, for each metric: the best few
+            // stay in registers.
+            plan.metric.chosen(
+                #[inline(always)]
+                |metric| {
+                    Selection::<N, K>::streamed(
+                        #[inline(always)]
+                        |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
+                    )
+                },
+            )
+        } else {
+            // One network for every metric (it is larger than the candidates' code).
+            Selection::<N, K>::apply(plan.metric.chosen(
+                #[inline(always)]
+                |metric| {
+                    Tuple::from_fn(
+                        #[inline(always)]
+                        |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
+                    )
+                },
+            ))
+        };
+        let best = settle::<F32x16, D, K>(
             plan,
             lat.jitter,
             local,
-            cands,
+            best,
             #[inline(always)]
             |o| {
                 let (offset_at, id_at) = self.at(&o);
                 let (offset_at, id_at) = (at + offset_at, at + id_at);
                 let placed = placed_along(self.offsets[offset_at], half_past(o[0] as f32));
                 let rest = if D == 1 { 0.0 } else { self.rest[id_at] };
-                Candidate::new(
-                    Self::key(plan.metric, placed, rest, local.0[0]),
-                    U32x16::splat(self.ids[id_at]),
-                )
+                Self::candidate(plan.metric, placed, rest, self.ids[id_at], local.0[0])
             },
         );
         distances_ids(plan.metric, &best)
@@ -480,6 +497,24 @@ fn gather<T: Copy, U, const N: usize>(
     }
 }
 
+/// [`gather`] without a change of values, line by line: the base block's candidates lie in
+/// lines of consecutive entries (as wide as the block along axis 0), so each record takes a
+/// line's values in one copy. Rows gather their key shares so, once per row.
+#[inline(always)]
+fn gather_lines<T: Copy, const D: usize, const N: usize>(
+    records: &mut [[T; N]],
+    entries: &[T],
+    at: &[usize; N],
+) {
+    let w = const { 2 * block_radius(D, N) as usize + 1 };
+    for (c, record) in records.iter_mut().enumerate() {
+        for (line, values) in record.chunks_exact_mut(w).enumerate() {
+            let start = at[line * w] + c;
+            values.copy_from_slice(&entries[start..start + w]);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -498,6 +533,25 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn records_gathered_line_by_line_are_the_records_gathered_one_by_one() {
+        fn check<const D: usize, const N: usize>(radius: u32) {
+            let table = Table::<D, N>::new(radius, (5, 40));
+            let entries: Vec<u32> = (0..table.ids.len() as u32).collect();
+            let cells = table.cell_ids.len();
+            let (mut lines, mut one_by_one) = (vec![[0; N]; cells], vec![[0; N]; cells]);
+            gather_lines::<_, D, N>(&mut lines, &entries, &table.id_at);
+            gather(&mut one_by_one, &entries, &table.id_at, |_, v| v);
+            assert_eq!(lines, one_by_one, "{D}D, radius {radius}");
+        }
+        check::<1, 3>(1);
+        check::<1, 5>(3);
+        check::<2, 9>(1);
+        check::<2, 9>(2);
+        check::<3, 27>(1);
+        check::<3, 27>(2);
     }
 
     #[test]

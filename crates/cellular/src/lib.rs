@@ -54,29 +54,28 @@
 //! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
 //! with the per-point path's bits; the per-point column is the same render at twice the
 //! spacing, where every sample hashes its own cells as a shader does. Measured on a 2-core AMD
-//! EPYC with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as the bench's docs
-//! describe, so that runs repeat), ns per sample (lower is better), every column from one run
-//! (session 18). The VM ran everything about 3.4x slower than in session 12 (simdnoise's 2D F1
-//! took 4.41 ns then): compare the columns, not these figures with older ones.
+//! EPYC VM with AVX-512 (with glibc's mmap threshold fixed, as the bench's docs describe, so
+//! that runs repeat), ns per sample (lower is better), every column from one run (session 19).
+//! Machines differ between sessions: compare the columns, not these figures with older ones.
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 3.64 | 4.54 | 18.9 | 1.87 | 15.1 | 85.1 | 62.6 |
-//! | 2D F2, 1024^2 | 8.71 | 10.3 | 30.1 | 4.41 | 18.5 | - | 65.1 |
-//! | 3D F1, 128^3 | 9.80 | 16.8 | 75.2 | 5.15 | 50.6 | 194 | 185 |
-//! | 3D F2, 128^3 | 20.9 | 27.9 | 91.4 | 11.1 | 64.5 | - | 250 |
+//! | 2D F1, 1024^2 | 1.95 | 2.21 | 7.85 | 1.46 | 5.20 | 83.2 | 54.4 |
+//! | 2D F2, 1024^2 | 4.58 | 5.37 | 11.2 | 3.00 | 6.74 | - | 55.9 |
+//! | 3D F1, 128^3 | 4.66 | 19.3 | 23.3 | 3.41 | 19.4 | 171 | 172 |
+//! | 3D F2, 128^3 | 8.40 | 25.0 | 27.9 | 5.20 | 20.5 | - | 152 |
 //!
-//! As ratios, one thread against one thread: 2D F1 at 4.2x the speed of simdnoise, 23x that of
-//! noise-rs and 17x that of fastnoise-lite; 3D F1 at 5.2x simdnoise, 20x noise-rs and 19x
-//! fastnoise-lite; 2D F2 at 2.1x simdnoise; 3D F2 at 3.1x simdnoise and 12x fastnoise-lite.
+//! As ratios, one thread against one thread: 2D F1 at 2.7x the speed of simdnoise, 43x that of
+//! noise-rs and 28x that of fastnoise-lite; 3D F1 at 4.2x simdnoise and 37x noise-rs and
+//! fastnoise-lite; 2D F2 at 1.5x simdnoise; 3D F2 at 2.4x simdnoise and 18x fastnoise-lite.
 //! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
-//! and no ids.) The tables make rendering 3.5x (2D F2) to 7.7x (3D F1) as fast as the per-point
+//! and no ids.) The tables make rendering 2.4x (2D F2) to 5.0x (3D F1) as fast as the per-point
 //! path, whose cells share the affine part of their hashes (the `hash` module's `Near`); their
 //! selection networks run streamed ([`network::Selection::streamed`]), which keeps the best
-//! candidates in registers and made 3D F1 twice as fast. The exact search costs 1.18x (2D F2)
-//! to 1.72x (3D F1, a noisy line: 1.38x in another run) the `3^d` search: where any lane of a
-//! chunk is unsure, the whole chunk looks at the ring. Two threads give 1.89x to 1.97x one. The
-//! machine is a shared VM: a line varies by up to 10% from run to run, some by more. Without
+//! candidates in registers. The exact search costs 1.13x (2D F1) to 1.17x (2D F2) the `3^d`
+//! search in 2D, but 3.0x (3D F2) to 4.1x (3D F1) in 3D: where any lane of a chunk is unsure,
+//! the whole chunk looks at the ring. Two threads give 1.33x to 1.62x one on this VM, whose two
+//! vCPUs may share a core (noise-rs's scalar code scales 1.72x there). Without
 //! the fixed threshold, a render that allocates its output afresh can spend much of its time in
 //! page faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.

@@ -55,27 +55,27 @@
 //! with the per-point path's bits; the per-point column is the same render at twice the
 //! spacing, where every sample hashes its own cells as a shader does. Measured on a 2-core AMD
 //! EPYC VM with AVX-512 (with glibc's mmap threshold fixed, as the bench's docs describe, so
-//! that runs repeat), ns per sample (lower is better), every column from one run (session 19).
+//! that runs repeat), ns per sample (lower is better), every column from one run (session 20).
 //! Machines differ between sessions: compare the columns, not these figures with older ones.
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.95 | 2.21 | 7.85 | 1.46 | 5.20 | 83.2 | 54.4 |
-//! | 2D F2, 1024^2 | 4.58 | 5.37 | 11.2 | 3.00 | 6.74 | - | 55.9 |
-//! | 3D F1, 128^3 | 4.66 | 19.3 | 23.3 | 3.41 | 19.4 | 171 | 172 |
-//! | 3D F2, 128^3 | 8.40 | 25.0 | 27.9 | 5.20 | 20.5 | - | 152 |
+//! | 2D F1, 1024^2 | 1.48 | 1.89 | 5.27 | 0.91 | 4.30 | 66.7 | 37.9 |
+//! | 2D F2, 1024^2 | 4.40 | 4.25 | 8.19 | 2.99 | 5.53 | - | 44.0 |
+//! | 3D F1, 128^3 | 4.03 | 5.49 | 18.7 | 2.43 | 14.2 | 151 | 119 |
+//! | 3D F2, 128^3 | 7.46 | 11.2 | 24.1 | 4.54 | 18.0 | - | 134 |
 //!
-//! As ratios, one thread against one thread: 2D F1 at 2.7x the speed of simdnoise, 43x that of
-//! noise-rs and 28x that of fastnoise-lite; 3D F1 at 4.2x simdnoise and 37x noise-rs and
-//! fastnoise-lite; 2D F2 at 1.5x simdnoise; 3D F2 at 2.4x simdnoise and 18x fastnoise-lite.
+//! As ratios, one thread against one thread: 2D F1 at 2.9x the speed of simdnoise, 45x that of
+//! noise-rs and 26x that of fastnoise-lite; 3D F1 at 3.5x simdnoise, 37x noise-rs and 30x
+//! fastnoise-lite; 2D F2 at 1.26x simdnoise; 3D F2 at 2.4x simdnoise and 18x fastnoise-lite.
 //! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
-//! and no ids.) The tables make rendering 2.4x (2D F2) to 5.0x (3D F1) as fast as the per-point
+//! and no ids.) The tables make rendering 1.9x (2D F2) to 4.6x (3D F1) as fast as the per-point
 //! path, whose cells share the affine part of their hashes (the `hash` module's `Near`); their
 //! selection networks run streamed ([`network::Selection::streamed`]), which keeps the best
-//! candidates in registers. The exact search costs 1.13x (2D F1) to 1.17x (2D F2) the `3^d`
-//! search in 2D, but 3.0x (3D F2) to 4.1x (3D F1) in 3D: where any lane of a chunk is unsure,
-//! the whole chunk looks at the ring. Two threads give 1.33x to 1.62x one on this VM, whose two
-//! vCPUs may share a core (noise-rs's scalar code scales 1.72x there). Without
+//! candidates in registers. The exact search costs 0.97x to 1.28x the `3^d` search in 2D (2D
+//! F2's exact line beat its `3^d` line in this run: noise) and 1.36x (3D F1) to 1.50x (3D F2)
+//! in 3D. Two threads give 1.47x to 1.66x one on this VM, where noise-rs's scalar code scaled
+//! 1.96x in the same run. Without
 //! the fixed threshold, a render that allocates its output afresh can spend much of its time in
 //! page faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.

@@ -14,15 +14,44 @@ use crate::real::{Bundle, LeafZip, Mask, Real};
 ///
 /// `std::array::from_fn` and `<[T; N]>::map` go through closures the compiler does not always
 /// inline; in lane code that puts each element behind a call compiled for the baseline
-/// instruction set (see [`crate::lanes`]). This loop stays in the caller.
+/// instruction set (see [`crate::lanes`]). This stays in the caller.
+///
+/// In optimised builds, up to 4 elements (a tuple's axes) are written out with [`unrolled`].
+/// As a loop, LLVM vectorised it across the axes with AVX-512's masks, each lane of a 16-lane
+/// body a gather of 3 axes: that took half of an exact 3D render (F1 33 ms, 11.8 ms written
+/// out). Longer arrays (a network's candidates) keep the loop, so that their bodies are
+/// compiled once; so do builds with debug assertions (debug and test builds, which compile
+/// the baseline copy of each kernel only and vectorise less), where the written-out copies
+/// made an unoptimised material kernel's stack frame overflow a rayon thread's 2 MB stack.
 #[inline(always)]
-pub fn array<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
+pub fn array<T: Copy, const N: usize>(f: impl FnMut(usize) -> T) -> [T; N] {
+    if const { N <= 4 && WRITE_OUT } { written_out(f) } else { looped(f) }
+}
+
+/// Whether [`array`] writes short arrays out: in optimised builds without debug assertions.
+const WRITE_OUT: bool = !cfg!(debug_assertions);
+
+/// [`array`] written out with [`unrolled`].
+#[inline(always)]
+fn written_out<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
+    let mut out = [MaybeUninit::<T>::uninit(); N];
+    unrolled::<N>(
+        #[inline(always)]
+        |i| out[i] = MaybeUninit::new(f(i)),
+    );
+    // SAFETY: every element was written above, and `[MaybeUninit<T>; N]` has the layout of
+    // `[T; N]`.
+    unsafe { std::mem::transmute_copy(&out) }
+}
+
+/// [`array`] as a loop.
+#[inline(always)]
+fn looped<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
     let mut out = [MaybeUninit::<T>::uninit(); N];
     for (i, slot) in out.iter_mut().enumerate() {
         *slot = MaybeUninit::new(f(i));
     }
-    // SAFETY: every element was written above, and `[MaybeUninit<T>; N]` has the layout of
-    // `[T; N]`.
+    // SAFETY: as in `written_out`.
     unsafe { std::mem::transmute_copy(&out) }
 }
 
@@ -368,6 +397,39 @@ mod tests {
         assert_eq!(calls::<3>(), [0, 1, 2]);
         assert_eq!(calls::<4>(), [0, 1, 2, 3]);
         assert_eq!(calls::<7>(), (0..7).collect::<Vec<_>>());
+    }
+
+    /// The elements `make` builds from `f`, with the order `f` was called in.
+    fn built<const N: usize>(
+        make: fn(&mut dyn FnMut(usize) -> usize) -> [usize; N],
+    ) -> ([usize; N], Vec<usize>) {
+        let mut seen = Vec::new();
+        let out = make(&mut |i| {
+            seen.push(i);
+            10 * i + 1
+        });
+        (out, seen)
+    }
+
+    #[test]
+    fn array_holds_f_of_each_index_written_out_or_looped() {
+        fn check<const N: usize>() {
+            let want = ((0..N).map(|i| 10 * i + 1).collect::<Vec<_>>(), (0..N).collect::<Vec<_>>());
+            for (how, make) in [
+                ("array", (|f| array(f)) as fn(&mut dyn FnMut(usize) -> usize) -> [usize; N]),
+                ("written out", |f| written_out(f)),
+                ("looped", |f| looped(f)),
+            ] {
+                let (out, seen) = built::<N>(make);
+                assert_eq!((out.to_vec(), seen), want, "{how}, {N}");
+            }
+        }
+        check::<0>();
+        check::<1>();
+        check::<3>();
+        check::<4>();
+        check::<5>();
+        check::<27>();
     }
 
     #[test]

@@ -372,6 +372,10 @@ pub fn feature_at<R: Real, const D: usize>(
 
 /// The key of the nearest point any cell outside the `(2r+1)^D` block around the sample's cell
 /// can hold: along each axis, the nearest box beyond the block, and the metric of that offset.
+/// For Minkowski, a lower bound of it: the Chebyshev key raised to `p` (a key `sum |d_i|^p` is
+/// at least `(max |d_i|)^p`), one `pow` where the shares would take `2 D`. Written out in every
+/// kernel, those took over a third of the crate's release build time; at full jitter, where
+/// every other axis' share is 0, the bound is the same.
 #[inline(always)]
 fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<R, D>, r: f32) -> R {
     let h = (R::one() - jitter) * 0.5;
@@ -383,7 +387,11 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
     // scatters that took 40% of an exact 3D render.
     metric.chosen(
         #[inline(always)]
-        |metric| {
+        |chosen| {
+            let metric = match chosen {
+                Metric::Minkowski(_) => Metric::Chebyshev,
+                other => other,
+            };
             let inside: Tuple<R, D> = local.map(
                 #[inline(always)]
                 |l| metric.share((h - l).max(l - (R::one() - h)).max(zero)),
@@ -403,7 +411,10 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
                     best = best.min(metric.joined(shares));
                 },
             );
-            best
+            match chosen {
+                Metric::Minkowski(p) => best.pow(R::splat(p)),
+                _ => best,
+            }
         },
     )
 }

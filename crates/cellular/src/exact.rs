@@ -13,7 +13,10 @@
 //!
 //! **Per sample.** After the base search, if the `k`-th smallest key is at most the bound,
 //! no point outside can be nearer: the result is final. This test costs a few operations and
-//! passes for almost every sample.
+//! passes for almost every sample. For Minkowski it uses a lower bound of the bound, one `pow`
+//! instead of one per axis: the Chebyshev bound raised to `p` (`sum |x_i|^p >= max |x_i|^p`),
+//! the same at full jitter, where every `e_m` is 0. A lower bound only sends more samples to
+//! the wider search; the search of radius `R` below is exact either way.
 //!
 //! **Per configuration.** The `k`-th nearest point is never farther than `UB_k(l)`, the `k`-th
 //! smallest over the base block's cells of the *largest* distance its box allows

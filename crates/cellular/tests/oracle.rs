@@ -18,9 +18,15 @@ fn exact_search_matches_the_oracle_everywhere() {
     }
     let one = mismatches::<1>(&noise(1, 1.0, Search::Exact), 50_000, 3);
     assert_eq!(one, vec![0; 4], "1D");
+    // Below full jitter, Minkowski's per-sample test is looser than the others' (see the
+    // `exact` module); at jitter 1/2 a wider look is still needed for F4.
     for metric in [Metric::Manhattan, Metric::Chebyshev, Metric::Minkowski(3.0)] {
-        let n = Cellular::default().k(4).metric(metric).build().unwrap();
-        assert_eq!(mismatches::<2>(&n, 20_000, 4), vec![0; 4], "{metric:?}");
+        for jitter in [1.0, 0.5] {
+            let n = Cellular::default().k(4).metric(metric).jitter(jitter).build().unwrap();
+            let plan = n.plan();
+            assert!(plan.exact_radius > plan.base_radius, "{metric:?}, jitter {jitter}: {plan:?}");
+            assert_eq!(mismatches::<2>(&n, 20_000, 4), vec![0; 4], "{metric:?}, jitter {jitter}");
+        }
     }
 }
 

@@ -46,7 +46,7 @@ macro_rules! rec_binop {
             type Output = $ty;
             #[inline]
             fn $f(self, o: $ty) -> $ty {
-                $ty(with(|b| b.op($op, &[self.0, o.0])))
+                $ty(op2($op, self.0, o.0))
             }
         }
     };
@@ -86,7 +86,7 @@ macro_rules! rec_unop {
             type Output = $ty;
             #[inline]
             fn $f(self) -> $ty {
-                $ty(with(|b| b.op($op, &[self.0])))
+                $ty(op1($op, self.0))
             }
         }
     };
@@ -95,14 +95,31 @@ rec_unop!(RecF32, Neg, neg, Op::Neg);
 rec_unop!(RecU32, Not, not, Op::Not);
 rec_unop!(RecBool, Not, not, Op::BNot);
 
+// Every node is appended through one of these calls, never inlined. Generic code recorded with
+// these types inlines everything else (its lane code asks for that), so a recording is one
+// straight-line function per shape of the code; with the thread-local access and the borrow
+// inlined into each node, the cellular crate's 16 recordings were half of its release
+// machine code (4.9 of 9.2 MB; 0.65 MB now). Its build time hardly moved: that goes to the
+// lane kernels.
+#[inline(never)]
 fn op1(op: Op, a: Value) -> Value {
     with(|b| b.op(op, &[a]))
 }
+#[inline(never)]
 fn op2(op: Op, a: Value, c: Value) -> Value {
     with(|b| b.op(op, &[a, c]))
 }
+#[inline(never)]
 fn op3(op: Op, a: Value, c: Value, d: Value) -> Value {
     with(|b| b.op(op, &[a, c, d]))
+}
+#[inline(never)]
+fn constant(ty: ScalarType, bits: u32) -> Value {
+    with(|b| b.constant(ty, bits))
+}
+#[inline(never)]
+fn lazy_result(then: Value, otherwise: Value) -> Value {
+    with(|b| b.lazy_result(then, otherwise))
 }
 
 impl Real for RecF32 {
@@ -110,7 +127,7 @@ impl Real for RecF32 {
     type M = RecBool;
 
     fn splat(c: f32) -> Self {
-        RecF32(with(|b| b.f32(c)))
+        RecF32(constant(ScalarType::F32, c.to_bits()))
     }
     fn lt(self, o: Self) -> RecBool {
         RecBool(op2(Op::Lt, self.0, o.0))
@@ -179,20 +196,20 @@ struct PhiZip;
 
 impl LeafZip<RecF32> for PhiZip {
     fn float(&mut self, a: RecF32, b: RecF32) -> RecF32 {
-        RecF32(with(|bd| bd.lazy_result(a.0, b.0)))
+        RecF32(lazy_result(a.0, b.0))
     }
     fn uint(&mut self, a: RecU32, b: RecU32) -> RecU32 {
-        RecU32(with(|bd| bd.lazy_result(a.0, b.0)))
+        RecU32(lazy_result(a.0, b.0))
     }
     fn mask(&mut self, a: RecBool, b: RecBool) -> RecBool {
-        RecBool(with(|bd| bd.lazy_result(a.0, b.0)))
+        RecBool(lazy_result(a.0, b.0))
     }
 }
 
 impl Uint for RecU32 {
     type M = RecBool;
     fn splat(c: u32) -> Self {
-        RecU32(with(|b| b.u32(c)))
+        RecU32(constant(ScalarType::U32, c))
     }
     fn shl(self, n: u32) -> Self {
         self.shift(Op::Shl, n)
@@ -213,16 +230,13 @@ impl Uint for RecU32 {
 
 impl RecU32 {
     fn shift(self, op: Op, n: u32) -> Self {
-        RecU32(with(|b| {
-            let n = b.u32(n & 31);
-            b.op(op, &[self.0, n])
-        }))
+        RecU32(op2(op, self.0, constant(ScalarType::U32, n & 31)))
     }
 }
 
 impl Mask for RecBool {
     fn splat(v: bool) -> Self {
-        RecBool(with(|b| b.bool(v)))
+        RecBool(constant(ScalarType::Bool, u32::from(v)))
     }
     fn select(m: Self, a: Self, b: Self) -> Self {
         RecBool(op3(Op::BSelect, m.0, a.0, b.0))

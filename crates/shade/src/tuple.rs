@@ -25,33 +25,29 @@ use crate::real::{Bundle, LeafZip, Mask, Real};
 /// made an unoptimised material kernel's stack frame overflow a rayon thread's 2 MB stack.
 #[inline(always)]
 pub fn array<T: Copy, const N: usize>(f: impl FnMut(usize) -> T) -> [T; N] {
-    if const { N <= 4 && WRITE_OUT } { written_out(f) } else { looped(f) }
+    filled::<WRITE_OUT, T, N>(f)
 }
 
 /// Whether [`array`] writes short arrays out: in optimised builds without debug assertions.
 const WRITE_OUT: bool = !cfg!(debug_assertions);
 
-/// [`array`] written out with [`unrolled`].
+/// [`array`], its elements made by [`unrolled`] if `WRITTEN` and `N` is at most 4, else by a
+/// loop. The choice is a constant, so only one of the two is compiled, even unoptimised.
 #[inline(always)]
-fn written_out<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
+fn filled<const WRITTEN: bool, T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
     let mut out = [MaybeUninit::<T>::uninit(); N];
-    unrolled::<N>(
-        #[inline(always)]
-        |i| out[i] = MaybeUninit::new(f(i)),
-    );
+    if const { WRITTEN && N <= 4 } {
+        unrolled::<N>(
+            #[inline(always)]
+            |i| out[i] = MaybeUninit::new(f(i)),
+        );
+    } else {
+        for (i, slot) in out.iter_mut().enumerate() {
+            *slot = MaybeUninit::new(f(i));
+        }
+    }
     // SAFETY: every element was written above, and `[MaybeUninit<T>; N]` has the layout of
     // `[T; N]`.
-    unsafe { std::mem::transmute_copy(&out) }
-}
-
-/// [`array`] as a loop.
-#[inline(always)]
-fn looped<T: Copy, const N: usize>(mut f: impl FnMut(usize) -> T) -> [T; N] {
-    let mut out = [MaybeUninit::<T>::uninit(); N];
-    for (i, slot) in out.iter_mut().enumerate() {
-        *slot = MaybeUninit::new(f(i));
-    }
-    // SAFETY: as in `written_out`.
     unsafe { std::mem::transmute_copy(&out) }
 }
 
@@ -417,8 +413,8 @@ mod tests {
             let want = ((0..N).map(|i| 10 * i + 1).collect::<Vec<_>>(), (0..N).collect::<Vec<_>>());
             for (how, make) in [
                 ("array", (|f| array(f)) as fn(&mut dyn FnMut(usize) -> usize) -> [usize; N]),
-                ("written out", |f| written_out(f)),
-                ("looped", |f| looped(f)),
+                ("written out", |f| filled::<true, _, N>(f)),
+                ("looped", |f| filled::<false, _, N>(f)),
             ] {
                 let (out, seen) = built::<N>(make);
                 assert_eq!((out.to_vec(), seen), want, "{how}, {N}");

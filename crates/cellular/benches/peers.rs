@@ -9,7 +9,8 @@
 //! Lines in a group (criterion's function ids):
 //!
 //! - `worley_1_thread`, `worley_all_cores`: [`Noise::render`] with the paper's `3^d` search,
-//!   inside a one-thread rayon pool, or on rayon's global pool (every core);
+//!   on a one-thread rayon pool, or on a pool of every core, the whole measurement inside the
+//!   pool (as a render loop on a pool's thread runs; see `on`);
 //! - `worley_exact_1_thread`, `worley_exact_all_cores`: the same with [`Search::Exact`];
 //! - `worley_into_1_thread`, `worley_into_all_cores`: the `3^d` render through
 //!   [`Noise::render_into`], into the same buffers every time (how an animation renders);
@@ -18,7 +19,8 @@
 //!   (the per-point path, what a shader does);
 //! - `simdnoise`: one `generate()` call for the whole block (it has no threads of its own);
 //! - `noise_rs`, `fastnoise_lite`: one call per sample, on one thread;
-//! - `noise_rs_all_cores`, `fastnoise_lite_all_cores`: the same, rows split with rayon.
+//! - `noise_rs_all_cores`, `fastnoise_lite_all_cores`: the same, rows split with rayon, on the
+//!   pool of every core as ours.
 //!
 //! Every line reports time per call and, through [`Throughput::Elements`], samples per second.
 //! Read ratios within a group: `peer time / worley time` (equally `worley thrpt / peer thrpt`) is
@@ -58,7 +60,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::measurement::WallTime;
-use criterion::{BenchmarkGroup, Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
+use criterion::{
+    Bencher, BenchmarkGroup, Criterion, SamplingMode, Throughput, criterion_group, criterion_main,
+};
 use fastnoise_lite::{CellularDistanceFunction, CellularReturnType, FastNoiseLite, NoiseType};
 use noise::core::worley::ReturnType;
 use noise::{NoiseFn, Worley};
@@ -181,7 +185,7 @@ fn serial(out: &mut [f32], n: usize, row: impl Fn(usize, &mut [f32])) {
     }
 }
 
-/// Fills `out`, `n` samples a row, rows spread over rayon's global pool.
+/// Fills `out`, `n` samples a row, rows spread over the current rayon pool.
 fn parallel(out: &mut [f32], n: usize, row: impl Fn(usize, &mut [f32]) + Sync) {
     out.par_chunks_mut(n).enumerate().for_each(|(r, chunk)| row(r, chunk));
 }
@@ -191,36 +195,51 @@ fn split(i: usize) -> (i32, f32) {
     ((i / PER_CELL) as i32, (i % PER_CELL) as f32 * FREQ)
 }
 
-fn bench_ours(g: &mut BenchmarkGroup<'_, WallTime>, one: &ThreadPool, w: Workload) {
+/// The thread pools lines run on: one thread, and every core.
+#[derive(Clone, Copy)]
+struct Pools<'a> {
+    one: &'a ThreadPool,
+    all: &'a ThreadPool,
+}
+
+/// Times `f` run on `pool`: the whole measurement inside the pool, as a render loop there
+/// would run. Entering a pool from outside wakes its sleeping threads and puts the caller to
+/// sleep, once per call: 0.1 to 0.3 ms on the 2-core VM, up to a fifth of a 2D F1 render, which
+/// would be timed with every call otherwise.
+fn on<R>(pool: &ThreadPool, b: &mut Bencher<'_>, f: impl FnMut() -> R + Send) {
+    pool.install(|| b.iter(f));
+}
+
+fn bench_ours(g: &mut BenchmarkGroup<'_, WallTime>, pools: Pools<'_>, w: Workload) {
     let region = w.region();
     for (name, search) in [("worley", Search::Paper), ("worley_exact", Search::Exact)] {
         let cell = ours(w, search);
         g.bench_function(format!("{name}_1_thread"), |b| {
-            b.iter(|| one.install(|| black_box(cell.render(black_box(&region)).expect("render"))))
+            on(pools.one, b, || black_box(cell.render(black_box(&region)).expect("render")))
         });
         g.bench_function(format!("{name}_all_cores"), |b| {
-            b.iter(|| black_box(cell.render(black_box(&region)).expect("render")))
+            on(pools.all, b, || black_box(cell.render(black_box(&region)).expect("render")))
         });
     }
     // Into buffers kept from call to call (no allocation, no page faults on fresh memory).
     let cell = ours(w, Search::Paper);
     let mut field = cell.render(&region).expect("render");
     g.bench_function("worley_into_1_thread", |b| {
-        b.iter(|| one.install(|| cell.render_into(black_box(&region), &mut field).expect("render")))
+        on(pools.one, b, || cell.render_into(black_box(&region), &mut field).expect("render"))
     });
     g.bench_function("worley_into_all_cores", |b| {
-        b.iter(|| cell.render_into(black_box(&region), &mut field).expect("render"))
+        on(pools.all, b, || cell.render_into(black_box(&region), &mut field).expect("render"))
     });
     // The same number of samples twice as far apart: above 1/16 cell the renderer takes the
     // per-point path (every sample hashes its own cells, as a shader does).
     let sparse = Region { spacing: 2.0 * SPACING, ..region };
     let cell = ours(w, Search::Paper);
     g.bench_function("worley_per_point_1_thread", |b| {
-        b.iter(|| one.install(|| black_box(cell.render(black_box(&sparse)).expect("render"))))
+        on(pools.one, b, || black_box(cell.render(black_box(&sparse)).expect("render")))
     });
 }
 
-fn bench_peers(g: &mut BenchmarkGroup<'_, WallTime>, w: Workload) {
+fn bench_peers(g: &mut BenchmarkGroup<'_, WallTime>, pools: Pools<'_>, w: Workload) {
     let (n, dims) = (w.n, w.dims);
     if w.k == 1 {
         let mut s =
@@ -250,7 +269,7 @@ fn bench_peers(g: &mut BenchmarkGroup<'_, WallTime>, w: Workload) {
         });
         // A Worley holds an `Rc`, so each rayon job makes its own.
         g.bench_function("noise_rs_all_cores", |b| {
-            b.iter(|| {
+            on(pools.all, b, || {
                 black_box(out.as_mut_slice())
                     .par_chunks_mut(n)
                     .enumerate()
@@ -263,12 +282,14 @@ fn bench_peers(g: &mut BenchmarkGroup<'_, WallTime>, w: Workload) {
         b.iter(|| serial(black_box(out.as_mut_slice()), n, |r, row| fastnoise_row(&fnl, dims, r, row)))
     });
     g.bench_function("fastnoise_lite_all_cores", |b| {
-        b.iter(|| parallel(black_box(out.as_mut_slice()), n, |r, row| fastnoise_row(&fnl, dims, r, row)))
+        on(pools.all, b, || {
+            parallel(black_box(out.as_mut_slice()), n, |r, row| fastnoise_row(&fnl, dims, r, row))
+        })
     });
 }
 
 /// Our scalar per-point path at a smaller size, beside our renderer and fastnoise-lite there.
-fn bench_scalar(c: &mut Criterion, one: &ThreadPool) {
+fn bench_scalar(c: &mut Criterion, pools: Pools<'_>) {
     let w = Workload { dims: 2, n: 256, k: 1 };
     let mut g = group(c, w);
     let cell = ours(w, Search::Paper);
@@ -286,7 +307,7 @@ fn bench_scalar(c: &mut Criterion, one: &ThreadPool) {
     });
     let region = w.region();
     g.bench_function("worley_1_thread", |b| {
-        b.iter(|| one.install(|| black_box(cell.render(black_box(&region)).expect("render"))))
+        on(pools.one, b, || black_box(cell.render(black_box(&region)).expect("render")))
     });
     let fnl = fastnoise(w);
     g.bench_function("fastnoise_lite", |b| {
@@ -297,16 +318,18 @@ fn bench_scalar(c: &mut Criterion, one: &ThreadPool) {
 
 fn bench(c: &mut Criterion) {
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
+    let all = rayon::ThreadPoolBuilder::new().build().expect("a pool of every core");
+    let pools = Pools { one: &one, all: &all };
     for (dims, n) in [(2, 1024), (3, 128)] {
         for k in [1, 2] {
             let w = Workload { dims, n, k };
             let mut g = group(c, w);
-            bench_ours(&mut g, &one, w);
-            bench_peers(&mut g, w);
+            bench_ours(&mut g, pools, w);
+            bench_peers(&mut g, pools, w);
             g.finish();
         }
     }
-    bench_scalar(c, &one);
+    bench_scalar(c, pools);
 }
 
 criterion_group!(benches, bench);

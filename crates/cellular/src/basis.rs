@@ -554,14 +554,16 @@ pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
     cands: Tuple<Candidate<R>, N>,
     ring: impl Fn([i32; D]) -> Candidate<R>,
 ) -> [Candidate<R>; K] {
-    settle(plan, jitter, local, Selection::<N, K>::apply(cands), ring)
+    settle(plan, plan.metric, jitter, local, Selection::<N, K>::apply(cands), ring)
 }
 
 /// The `K` best `best` of the base block, with an exact plan made final: the wider search
 /// where they are not provably the `K` nearest, taking the ring's candidates from `ring`.
+/// `metric` is the plan's, given apart so that a caller that chose it once passes a constant.
 #[inline(always)]
 pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     plan: &Plan,
+    metric: Metric,
     jitter: R,
     local: Tuple<R, D>,
     best: [Candidate<R>; K],
@@ -570,7 +572,7 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     if plan.exact_radius <= plan.base_radius {
         return best;
     }
-    let bound = outside_key(plan.metric, jitter, local, plan.base_radius as f32);
+    let bound = outside_key(metric, jitter, local, plan.base_radius as f32);
     let unsure = best[K - 1].key.gt(bound);
     R::lazy_select(
         unsure,

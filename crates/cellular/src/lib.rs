@@ -65,6 +65,15 @@
 //! | 3D F1, 128^3 | 4.03 | 5.49 | 18.7 | 2.43 | 14.2 | 151 | 119 |
 //! | 3D F2, 128^3 | 7.46 | 11.2 | 24.1 | 4.54 | 18.0 | - | 134 |
 //!
+//! Since session 22 (after the table), the bench runs each line's whole measurement inside its
+//! rayon pool: entering a pool from outside once per call (which wakes the pool's thread and
+//! puts the caller to sleep) had cost 0.1 to 0.3 ms a call here. The table renderer
+//! also picks the metric once per row, not per chunk of 16 samples. On a build restricted to
+//! the benched shapes (their AVX-512 kernels, the same code), 2D F1 then rendered at 1.0 to
+//! 1.14 ns per sample on one thread, against 1.43 to 1.73 on that build before both changes
+//! (1.2 to 1.4 with the metric change alone); the 3D lines moved within the VM's noise. The
+//! table is not re-measured: that takes a full release build (30 minutes here) and a quiet VM.
+//!
 //! As ratios, one thread against one thread: 2D F1 at 2.9x the speed of simdnoise, 45x that of
 //! noise-rs and 26x that of fastnoise-lite; 3D F1 at 3.5x simdnoise, 37x noise-rs and 30x
 //! fastnoise-lite; 2D F2 at 1.26x simdnoise; 3D F2 at 2.4x simdnoise and 18x fastnoise-lite.

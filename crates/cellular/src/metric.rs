@@ -124,7 +124,7 @@ impl Metric {
     /// `f` of this metric, the match on it made here once: `f` inlined into each arm sees a
     /// constant metric, so loops in it do not branch on the metric per step.
     #[inline(always)]
-    pub fn chosen<T>(self, f: impl Fn(Metric) -> T) -> T {
+    pub fn chosen<T>(self, f: impl FnOnce(Metric) -> T) -> T {
         match self {
             Metric::Euclidean => f(Metric::Euclidean),
             Metric::SquaredEuclidean => f(Metric::SquaredEuclidean),

@@ -185,11 +185,18 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
                 hashed = Some(place.cell);
             }
             table.measure(plan.metric, place.local);
-            for part in band.chunks {
-                let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
-                let found = table.nearest::<K>(plan, &lat, c, l);
-                store(&found, part.start, part.len, distances, ids);
-            }
+            // The metric chosen once per row: each chunk's candidates, exactness test and
+            // distances then take their constants from outside the loop.
+            plan.metric.chosen(
+                #[inline(always)]
+                |metric| {
+                    for part in band.chunks {
+                        let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
+                        let found = table.nearest::<K>(plan, metric, &lat, c, l);
+                        store(&found, part.start, part.len, distances, ids);
+                    }
+                },
+            );
         }
     }
 }
@@ -427,10 +434,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
 
     /// The `K` nearest of the chunk of samples at `local` in cells `cell`, all in one cell:
     /// the per-point search's result, with the table's points as the base block's candidates.
+    /// `metric` is the plan's, [chosen](Metric::chosen) by the caller once per row.
     #[inline(always)]
     fn nearest<const K: usize>(
         &self,
         plan: &Plan,
+        metric: Metric,
         lat: &Lattice<F32x16, D>,
         cell: Tuple<U32x16, D>,
         local: Tuple<F32x16, D>,
@@ -439,31 +448,20 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], &self.cell_rest[at]);
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let best: [Candidate<F32x16>; K] = if Selection::<N, K>::STREAMS {
-            // Each candidate made where the network takes it, for each metric: the best few
-            // stay in registers.
-            plan.metric.chosen(
+            // Each candidate made where the network takes it: the best few stay in registers.
+            Selection::<N, K>::streamed(
                 #[inline(always)]
-                |metric| {
-                    Selection::<N, K>::streamed(
-                        #[inline(always)]
-                        |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
-                    )
-                },
+                |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
             )
         } else {
-            // One network for every metric (it is larger than the candidates' code).
-            Selection::<N, K>::apply(plan.metric.chosen(
+            Selection::<N, K>::apply(Tuple::from_fn(
                 #[inline(always)]
-                |metric| {
-                    Tuple::from_fn(
-                        #[inline(always)]
-                        |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
-                    )
-                },
+                |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
             ))
         };
         let best = settle::<F32x16, D, K>(
             plan,
+            metric,
             lat.jitter,
             local,
             best,
@@ -473,10 +471,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 let (offset_at, id_at) = (at + offset_at, at + id_at);
                 let placed = placed_along(self.offsets[offset_at], half_past(o[0] as f32));
                 let rest = if D == 1 { 0.0 } else { self.rest[id_at] };
-                Self::candidate(plan.metric, placed, rest, self.ids[id_at], local.0[0])
+                Self::candidate(metric, placed, rest, self.ids[id_at], local.0[0])
             },
         );
-        distances_ids(plan.metric, &best)
+        distances_ids(metric, &best)
     }
 }
 

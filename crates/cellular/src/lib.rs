@@ -55,36 +55,30 @@
 //! with the per-point path's bits; the per-point column is the same render at twice the
 //! spacing, where every sample hashes its own cells as a shader does. Measured on a 2-core AMD
 //! EPYC VM with AVX-512 (with glibc's mmap threshold fixed, as the bench's docs describe, so
-//! that runs repeat), ns per sample (lower is better), every column from one run (session 20).
+//! that runs repeat), ns per sample (lower is better), every column from one run (session 22).
 //! Machines differ between sessions: compare the columns, not these figures with older ones.
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.48 | 1.89 | 5.27 | 0.91 | 4.30 | 66.7 | 37.9 |
-//! | 2D F2, 1024^2 | 4.40 | 4.25 | 8.19 | 2.99 | 5.53 | - | 44.0 |
-//! | 3D F1, 128^3 | 4.03 | 5.49 | 18.7 | 2.43 | 14.2 | 151 | 119 |
-//! | 3D F2, 128^3 | 7.46 | 11.2 | 24.1 | 4.54 | 18.0 | - | 134 |
+//! | 2D F1, 1024^2 | 1.29 | 1.63 | 5.35 | 0.70 | 4.40 | 72.2 | 49.5 |
+//! | 2D F2, 1024^2 | 4.11 | 4.21 | 8.34 | 2.31 | 5.88 | - | 48.2 |
+//! | 3D F1, 128^3 | 4.09 | 5.54 | 19.9 | 3.17 | 16.2 | 156 | 143 |
+//! | 3D F2, 128^3 | 7.77 | 9.23 | 26.2 | 4.21 | 17.8 | - | 148 |
 //!
-//! Since session 22 (after the table), the bench runs each line's whole measurement inside its
-//! rayon pool: entering a pool from outside once per call (which wakes the pool's thread and
-//! puts the caller to sleep) had cost 0.1 to 0.3 ms a call here. The table renderer
-//! also picks the metric once per row, not per chunk of 16 samples. On a build restricted to
-//! the benched shapes (their AVX-512 kernels, the same code), 2D F1 then rendered at 1.0 to
-//! 1.14 ns per sample on one thread, against 1.43 to 1.73 on that build before both changes
-//! (1.2 to 1.4 with the metric change alone); the 3D lines moved within the VM's noise. The
-//! table is not re-measured: that takes a full release build (30 minutes here) and a quiet VM.
-//!
-//! As ratios, one thread against one thread: 2D F1 at 2.9x the speed of simdnoise, 45x that of
-//! noise-rs and 26x that of fastnoise-lite; 3D F1 at 3.5x simdnoise, 37x noise-rs and 30x
-//! fastnoise-lite; 2D F2 at 1.26x simdnoise; 3D F2 at 2.4x simdnoise and 18x fastnoise-lite.
-//! (simdnoise keeps its points on circles, needs no exact search and returns squared distances
-//! and no ids.) The tables make rendering 1.9x (2D F2) to 4.6x (3D F1) as fast as the per-point
-//! path, whose cells share the affine part of their hashes (the `hash` module's `Near`); their
-//! selection networks run streamed ([`network::Selection::streamed`]), which keeps the best
-//! candidates in registers. The exact search costs 0.97x to 1.28x the `3^d` search in 2D (2D
-//! F2's exact line beat its `3^d` line in this run: noise) and 1.36x (3D F1) to 1.50x (3D F2)
-//! in 3D. Two threads give 1.47x to 1.66x one on this VM, where noise-rs's scalar code scaled
-//! 1.96x in the same run. Without
+//! Each line's whole measurement runs inside its rayon pool, as a render loop on a pool's
+//! thread would (entering a pool from outside wakes its thread once per call: 0.1 to 0.3 ms
+//! here). As ratios, one thread against one thread: 2D F1 at 3.4x the speed of simdnoise, 56x
+//! that of noise-rs and 38x that of fastnoise-lite; 3D F1 at 4.0x simdnoise, 38x noise-rs and
+//! 35x fastnoise-lite; 2D F2 at 1.43x simdnoise; 3D F2 at 2.3x simdnoise and 19x
+//! fastnoise-lite. (simdnoise keeps its points on circles, needs no exact search and returns
+//! squared distances and no ids.) The tables make rendering 2.0x (2D F2) to 4.9x (3D F1) as
+//! fast as the per-point path, whose cells share the affine part of their hashes (the `hash`
+//! module's `Near`); their selection networks run streamed
+//! ([`network::Selection::streamed`]), which keeps the best candidates in registers, and they
+//! pick the metric once per row. The exact search costs 1.02x to 1.26x the `3^d` search in 2D
+//! and 1.19x (3D F2) to 1.35x (3D F1) in 3D. Two threads gave 1.78x to 1.85x one on 2D F1,
+//! 2D F2 and 3D F2 and 1.29x on 3D F1 (its `render_into` line: 1.70x), where noise-rs scaled
+//! 1.80x to 1.88x; on this VM such figures move by 10-30% from run to run. Without
 //! the fixed threshold, a render that allocates its output afresh can spend much of its time in
 //! page faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.

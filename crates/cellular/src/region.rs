@@ -26,7 +26,7 @@
 use std::mem::MaybeUninit;
 
 use worley_shade::lanes::LANES;
-use worley_shade::{F32x16, LaneKernel, Real, Tuple, U32x16, Uint, array, dispatch, dispatch_wide};
+use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, Real, Tuple, U32x16, Uint, array};
 
 use crate::basis::{
     Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, cell_point, delta_along,
@@ -75,18 +75,35 @@ impl Band<'_> {
 
 /// Renders `band` with SIMD lanes on the widest instruction set the CPU has: from tables where
 /// cells hold 16 samples or more (1D to 3D, with AVX2 or AVX-512), point by point otherwise.
-pub(crate) fn run_band<const D: usize, const N: usize, const K: usize>(band: Band<'_>) {
+pub(crate) fn run_band<const D: usize, const N: usize, const K: usize>(band: Band<'_>)
+where
+    Shape<D, K>: Home,
+{
+    type Unit<const D: usize, const K: usize> = <Shape<D, K> as Home>::Unit;
     // Tables pay where a cell holds 16 samples or more: chunks fill their lanes. (In 4D, 27
     // lines of table per row buy less, and the per-point path serves.)
     let band = if D <= 3 && band.spacing * LANES as f32 <= 1.0 {
-        match dispatch_wide(TableBand::<D, N, K>(band)) {
+        match Unit::<D, K>::dispatch_wide(TableBand::<D, N, K>(band)) {
             Ok(()) => return,
             Err(TableBand(band)) => band,
         }
     } else {
         band
     };
-    dispatch(PointBand::<D, N, K>(band));
+    Unit::<D, K>::dispatch(PointBand::<D, N, K>(band));
+}
+
+/// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a
+/// module of their own. Through one dispatcher, all 64 (16 shapes, each point by point and from
+/// tables, each for AVX2 and AVX-512) sat in one codegen unit, which LLVM optimised on one
+/// thread: the crate's release build used one core of two.
+pub(crate) struct Shape<const D: usize, const K: usize>;
+
+worley_shade::homes! {
+    d1k1 => Shape<1, 1>, d1k2 => Shape<1, 2>, d1k3 => Shape<1, 3>, d1k4 => Shape<1, 4>,
+    d2k1 => Shape<2, 1>, d2k2 => Shape<2, 2>, d2k3 => Shape<2, 3>, d2k4 => Shape<2, 4>,
+    d3k1 => Shape<3, 1>, d3k2 => Shape<3, 2>, d3k3 => Shape<3, 3>, d3k4 => Shape<3, 4>,
+    d4k1 => Shape<4, 1>, d4k2 => Shape<4, 2>, d4k3 => Shape<4, 3>, d4k4 => Shape<4, 4>,
 }
 
 /// Where sample `i + j` of a row lies along axis 0, counted from the row's first cell: the one

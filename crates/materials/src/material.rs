@@ -3,7 +3,7 @@
 
 use std::sync::OnceLock;
 
-use worley_shade::{Program, Real, RecF32, ShadeError, Tuple, UniformValues, Vec2, Vec3};
+use worley_shade::{Home, Program, Real, RecF32, ShadeError, Tuple, UniformValues, Vec2, Vec3};
 
 use crate::error::MaterialError;
 use crate::image::Image;
@@ -92,14 +92,15 @@ pub trait Material: Send + Sync {
     fn sample(&self, values: &UniformValues, pos: [f32; 2]) -> Result<Vec<f32>, MaterialError>;
 }
 
-/// A [`Shader`] with its program and parameter layout made on first use.
-pub(crate) struct Entry<S: Shader> {
+/// A [`Shader`] with its program and parameter layout made on first use, rendered natively
+/// through its [`Home`]'s dispatcher.
+pub(crate) struct Entry<S: Shader + Home> {
     shader: S,
     program: OnceLock<Program>,
     layout: OnceLock<Layout>,
 }
 
-impl<S: Shader> Entry<S> {
+impl<S: Shader + Home> Entry<S> {
     pub(crate) fn new(shader: S) -> Self {
         Entry { shader, program: OnceLock::new(), layout: OnceLock::new() }
     }
@@ -121,7 +122,7 @@ impl<S: Shader> Entry<S> {
     }
 }
 
-impl<S: Shader> Material for Entry<S> {
+impl<S: Shader + Home> Material for Entry<S> {
     fn name(&self) -> &'static str {
         S::NAME
     }

@@ -1,10 +1,11 @@
 //! Rendering a material natively (SIMD lanes on all cores) or through the interpreter.
 
 use rayon::prelude::*;
-use worley_shade::{Evaluator, F32x16, Grid, LaneKernel, Real, Tuple, UniformValues, dispatch};
+use worley_shade::{Dispatcher, Evaluator, F32x16, Grid, Home, LaneKernel, Real, Tuple, UniformValues};
 
 use crate::error::MaterialError;
 use crate::image::Image;
+use crate::library::{Borders, CellRamp, Fractal, Hammered, StainedGlass, Stone, Tiles, Weighted};
 use crate::material::{Material, Shader, pixel};
 use crate::params::Layout;
 use crate::view::view_grid;
@@ -21,9 +22,22 @@ pub fn check_size(width: u32, height: u32) -> Result<(), MaterialError> {
     }
 }
 
+// Each material's kernels in a codegen unit of their own: through one dispatcher, LLVM
+// optimised all of them in one unit, on one thread.
+worley_shade::homes! {
+    cell_ramp => CellRamp,
+    borders => Borders,
+    stone => Stone,
+    hammered => Hammered,
+    tiles => Tiles,
+    stained_glass => StainedGlass,
+    fractal => Fractal,
+    weighted => Weighted,
+}
+
 /// The native renderer: rows on all cores, 16 pixels at a time on the widest instruction set.
 /// Pixel `(x, y)` is the scalar [`pixel`] at the view grid's point, bit for bit.
-pub(crate) fn native<S: Shader>(
+pub(crate) fn native<S: Shader + Home>(
     shader: &S,
     layout: &Layout,
     values: &UniformValues,
@@ -36,12 +50,12 @@ pub(crate) fn native<S: Shader>(
     let n = channels.len();
     let mut data = vec![0f32; width as usize * height as usize * n];
     data.par_chunks_mut(width as usize * n).enumerate().for_each(|(y, row)| {
-        dispatch(Row { shader, layout, values, grid: &grid, y: y as u32, row, n });
+        S::Unit::dispatch(Row { shader, layout, values, grid: &grid, y: y as u32, row, n });
     });
     Ok(Image { width, height, channels, data })
 }
 
-/// One row of pixels, rendered under [`dispatch`].
+/// One row of pixels, rendered under [`Dispatcher::dispatch`].
 struct Row<'a, S> {
     shader: &'a S,
     layout: &'a Layout,

@@ -354,67 +354,171 @@ impl Isa {
 /// [`dispatch_on`] compiles every copy in every build.
 const WIDE_COPIES: bool = !cfg!(debug_assertions);
 
-/// Runs `kernel` compiled for [`Isa::active`].
+/// Where kernels are compiled, once per instruction set, and which copy runs.
+///
+/// rustc compiles every instance of a generic function in the codegen unit of the module that
+/// defines it (or, for a method, of its self type's module). With one set of entry functions,
+/// every kernel a crate dispatches would land in one unit, and LLVM, which optimises a unit on
+/// one thread, would compile all of them one after another. A crate with many large kernels
+/// gives each family a [`Home`] of its own ([`homes!`](crate::homes)), and LLVM then compiles
+/// the families on every core. Which dispatcher runs a kernel changes nothing else: the same
+/// copies, the same choice of instruction set, the same bits.
+///
+/// Implemented by [`homes!`](crate::homes). The free functions [`dispatch`], [`dispatch_wide`]
+/// and [`dispatch_on`] use shade's own.
+pub trait Dispatcher {
+    /// Runs `kernel` compiled for the target's baseline.
+    fn baseline<K: LaneKernel>(kernel: K) -> K::Output;
+
+    /// Runs `kernel` compiled for AVX2 and FMA.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    unsafe fn avx2<K: LaneKernel>(kernel: K) -> K::Output;
+
+    /// Runs `kernel` compiled for AVX-512 F/BW/DQ/VL.
+    ///
+    /// # Safety
+    /// The CPU must support AVX-512 F, BW, DQ and VL, AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    unsafe fn avx512<K: LaneKernel>(kernel: K) -> K::Output;
+
+    /// Runs `kernel` compiled for [`Isa::active`].
+    #[inline]
+    fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
+        Self::dispatch_wide(kernel).unwrap_or_else(Self::baseline)
+    }
+
+    /// Runs `kernel` compiled for [`Isa::active`] if that is AVX2 or AVX-512, or gives it back
+    /// unrun: for kernels worth their code only with wide vectors. No baseline copy of the
+    /// kernel is compiled, except in builds with debug assertions, which compile that copy only
+    /// and run it here (so that their tests run these kernels too).
+    #[inline]
+    fn dispatch_wide<K: LaneKernel>(kernel: K) -> Result<K::Output, K> {
+        #[cfg(debug_assertions)]
+        return Ok(Self::baseline(kernel));
+        #[cfg(not(debug_assertions))]
+        // SAFETY: `Isa::active` is never above what the CPU has.
+        return unsafe { run_wide_on::<Self, K>(Isa::active(), kernel) };
+    }
+
+    /// Runs `kernel` compiled for `isa`, or for the best instruction set below it that the CPU
+    /// has.
+    #[inline]
+    fn dispatch_on<K: LaneKernel>(isa: Isa, kernel: K) -> K::Output {
+        // SAFETY: lowered to what the CPU has.
+        unsafe { run_wide_on::<Self, K>(isa.min(Isa::detect()), kernel) }.unwrap_or_else(Self::baseline)
+    }
+}
+
+/// A type with a [`Dispatcher`] of its own, in a module of its own (see
+/// [`homes!`](crate::homes)): kernels run through `<T as Home>::Unit` are compiled in that
+/// module's codegen unit.
+pub trait Home {
+    /// The type's dispatcher.
+    type Unit: Dispatcher;
+}
+
+/// Implements [`Home`] for each type listed, with a [`Dispatcher`] defined in the module named
+/// beside it, so that each type's kernels are compiled in a codegen unit of their own (see
+/// [`Dispatcher`] for why).
+///
+/// ```
+/// use worley_shade::{Dispatcher, Home, LaneKernel};
+///
+/// struct Small;
+/// struct Large;
+/// worley_shade::homes! { small => Small, large => Large }
+///
+/// struct Sum(u32);
+/// impl LaneKernel for Sum {
+///     type Output = u32;
+///     #[inline(always)]
+///     fn run(self) -> u32 {
+///         (1..=self.0).sum()
+///     }
+/// }
+/// assert_eq!(<Small as Home>::Unit::dispatch(Sum(16)), 136);
+/// assert_eq!(<Large as Home>::Unit::dispatch(Sum(1000)), 500_500);
+/// ```
+#[macro_export]
+macro_rules! homes {
+    ($($module:ident => $home:ty),* $(,)?) => {$(
+        mod $module {
+            /// The dispatcher whose kernels live in this module's codegen unit.
+            pub struct Unit;
+
+            impl $crate::Dispatcher for Unit {
+                fn baseline<K: $crate::LaneKernel>(kernel: K) -> K::Output {
+                    kernel.run()
+                }
+
+                #[cfg(target_arch = "x86_64")]
+                #[target_feature(enable = "avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
+                unsafe fn avx2<K: $crate::LaneKernel>(kernel: K) -> K::Output {
+                    kernel.run()
+                }
+
+                #[cfg(target_arch = "x86_64")]
+                #[target_feature(
+                    enable = "avx512f,avx512bw,avx512dq,avx512vl,avx2,fma,bmi1,bmi2,lzcnt,popcnt"
+                )]
+                unsafe fn avx512<K: $crate::LaneKernel>(kernel: K) -> K::Output {
+                    kernel.run()
+                }
+            }
+        }
+
+        impl $crate::Home for $home {
+            type Unit = $module::Unit;
+        }
+    )*};
+}
+
+/// The home of the kernels run by the free functions [`dispatch`], [`dispatch_wide`] and
+/// [`dispatch_on`].
+struct Shared;
+homes! { shared => Shared }
+
+/// Runs `kernel` compiled for [`Isa::active`], through shade's own [`Dispatcher`].
 #[inline]
 pub fn dispatch<K: LaneKernel>(kernel: K) -> K::Output {
-    dispatch_wide(kernel).unwrap_or_else(LaneKernel::run)
+    <Shared as Home>::Unit::dispatch(kernel)
 }
 
-/// Runs `kernel` compiled for [`Isa::active`] if that is AVX2 or AVX-512, or gives it back
-/// unrun: for kernels worth their code only with wide vectors. No baseline copy of the kernel
-/// is compiled, except in builds with debug assertions, which compile that copy only and run
-/// it here (so that their tests run these kernels too).
+/// [`Dispatcher::dispatch_wide`] through shade's own [`Dispatcher`].
 #[inline]
 pub fn dispatch_wide<K: LaneKernel>(kernel: K) -> Result<K::Output, K> {
-    #[cfg(debug_assertions)]
-    return Ok(kernel.run());
-    #[cfg(not(debug_assertions))]
-    // SAFETY: `Isa::active` is never above what the CPU has.
-    return unsafe { run_wide_on(Isa::active(), kernel) };
+    <Shared as Home>::Unit::dispatch_wide(kernel)
 }
 
-/// Runs `kernel` compiled for `isa`, or for the best instruction set below it that the CPU has.
+/// [`Dispatcher::dispatch_on`] through shade's own [`Dispatcher`].
 #[inline]
 pub fn dispatch_on<K: LaneKernel>(isa: Isa, kernel: K) -> K::Output {
-    // SAFETY: lowered to what the CPU has.
-    unsafe { run_wide_on(isa.min(Isa::detect()), kernel) }.unwrap_or_else(LaneKernel::run)
+    <Shared as Home>::Unit::dispatch_on(isa, kernel)
 }
 
-/// Runs `kernel` compiled for `isa` if that is AVX-512 or AVX2, or gives it back unrun.
+/// Runs `kernel` compiled by `D` for `isa` if that is AVX-512 or AVX2, or gives it back unrun.
 ///
 /// # Safety
 /// The CPU must support `isa` ([`Isa::detect`] at or above it).
 #[inline(always)]
-unsafe fn run_wide_on<K: LaneKernel>(isa: Isa, kernel: K) -> Result<K::Output, K> {
+unsafe fn run_wide_on<D: Dispatcher + ?Sized, K: LaneKernel>(isa: Isa, kernel: K) -> Result<K::Output, K> {
     #[cfg(target_arch = "x86_64")]
     {
         if isa == Isa::Avx512 {
             // SAFETY: the CPU supports AVX-512 (the caller's promise), every feature
-            // `run_avx512` enables.
-            return Ok(unsafe { x86::run_avx512(kernel) });
+            // `avx512` enables.
+            return Ok(unsafe { D::avx512(kernel) });
         }
         if isa == Isa::Avx2 {
             // SAFETY: as above, for AVX2 and FMA.
-            return Ok(unsafe { x86::run_avx2(kernel) });
+            return Ok(unsafe { D::avx2(kernel) });
         }
     }
     let _ = isa;
     Err(kernel)
-}
-
-#[cfg(target_arch = "x86_64")]
-mod x86 {
-    use super::LaneKernel;
-
-    #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
-    pub(super) unsafe fn run_avx512<K: LaneKernel>(kernel: K) -> K::Output {
-        kernel.run()
-    }
-
-    #[target_feature(enable = "avx2,fma,bmi1,bmi2,lzcnt,popcnt")]
-    pub(super) unsafe fn run_avx2<K: LaneKernel>(kernel: K) -> K::Output {
-        kernel.run()
-    }
 }
 
 #[cfg(test)]

@@ -48,7 +48,8 @@
 //!   AVX-512 or AVX2 by [`dispatch`] (in builds without debug assertions; the dev and test
 //!   profiles compile the baseline copy only); see [`lanes`] for why neither `wide`
 //!   (instruction set fixed at compile time) nor `pulp` (a second operation vocabulary) was
-//!   used.
+//!   used. A crate with many large kernels gives each family a [`Home`] ([`homes!`]): its own
+//!   [`Dispatcher`] in its own codegen unit, so that LLVM compiles the families in parallel.
 //! - **Lazy select.** [`Real::lazy_select`] is the one structured construct: a region
 //!   evaluated only where some lane needs it, with exactly `select`'s result. The exact
 //!   cellular search uses it so that only rare samples pay for a wider search.
@@ -84,7 +85,9 @@ pub use error::{NameKind, PortDesc, ShadeError};
 pub use eval::Evaluator;
 pub use export::{Lang, ShaderCode};
 pub use ir::{Op, Program, ScalarType, Uniform, UniformKind};
-pub use lanes::{F32x16, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on, dispatch_wide};
+pub use lanes::{
+    Dispatcher, F32x16, Home, Isa, LaneKernel, M32x16, U32x16, dispatch, dispatch_on, dispatch_wide,
+};
 pub use real::{Bundle, LeafZip, Mask, Real, Uint, W32};
 pub use record::{PortValue, RecBool, RecF32, RecLeaf, RecU32, Recorder};
 pub use tuple::{Tuple, Vec2, Vec3, Vec4, array, unrolled};

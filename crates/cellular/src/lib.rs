@@ -83,10 +83,21 @@
 //! page faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
 //! buffers, as an animation would, and runs at the speeds above either way.
 //!
+//! ## Features
+//!
+//! `render` (on by default): [`Noise::render`] and [`Noise::render_into`]. Their SIMD kernels,
+//! 16 shapes of dimension and k, each for the baseline, AVX2 and AVX-512, are most of this
+//! crate's release build (about three quarters of its 45 minutes on one core here); a crate
+//! that only runs the search inside its own generic code, as `worley-materials` does, can
+//! depend on this one with `default-features = false`.
+//!
 //! ## Pictures
 //!
 //! `cargo run --release -p worley-cellular --example basis -- out/basis` renders F1, F2 - F1,
 //! F3 and cellnoise tile colours at 512x512 (they are in `docs/images/` of the repository).
+
+// Without `render`, the pieces the search shares with the region renderer go unused here.
+#![cfg_attr(not(feature = "render"), allow(dead_code))]
 
 pub mod basis;
 pub mod exact;
@@ -97,6 +108,7 @@ mod noise;
 pub mod oracle;
 pub mod poisson;
 mod program;
+#[cfg(feature = "render")]
 mod region;
 
 pub use basis::{Feature, Lattice, Motion, feature_at, nearest, split};

@@ -3,6 +3,7 @@
 
 use std::num::Wrapping;
 
+#[cfg(feature = "render")]
 use rayon::prelude::*;
 use worley_shade::{Real, Tuple, W32};
 
@@ -10,10 +11,12 @@ use crate::basis::{Lattice, nearest};
 use crate::exact::{Plan, Search};
 use crate::hash::seed_offset;
 use crate::metric::Metric;
+#[cfg(feature = "render")]
 use crate::region::{Band, Place, row_chunks, run_band};
 
 /// Rows per task of [`Noise::render_into`]: enough for rows in one cell to share their
 /// feature points, few enough to keep both cores busy on small regions.
+#[cfg(feature = "render")]
 const BAND_ROWS: usize = 16;
 
 /// An invalid configuration or input.
@@ -423,7 +426,11 @@ impl Noise {
         let sp = region.spacing as f32;
         Ok(axes.iter().zip(index).map(|(&axis, &i)| axis_point(axis, i, sp)).unzip())
     }
+}
 
+/// Region rendering, with the crate's `render` feature (on by default).
+#[cfg(feature = "render")]
+impl Noise {
     /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes, each
     /// cell's feature point made once per row (see the crate's `region` module). Sample
     /// `i` is exactly [`Noise::sample_split`] at [`Noise::region_point`]`(region, i)`, whatever

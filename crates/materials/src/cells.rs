@@ -3,7 +3,7 @@
 
 use worley_cellular::hash::seed_offset;
 use worley_cellular::{Feature, Lattice, Metric, Motion, Plan, Search, nearest, split};
-use worley_shade::{Real, Tuple, Uint, Vec2};
+use worley_shade::{Home, LaneKernel, Real, Tuple, Uint, Vec2};
 
 use crate::params::Params;
 use crate::view::Texel;
@@ -64,9 +64,16 @@ impl<const K: usize> Cells<K> {
 
     /// The `K` nearest feature points to texture coordinate `uv` (times `scale`), on the
     /// lattice shifted by `octave` (so octaves of a fractal do not line up).
+    ///
+    /// On SIMD lanes the search runs out of line ([`Real::out_of_line`]), compiled once per `K`
+    /// and instruction set rather than once in every material's kernel: inlined, the search was
+    /// most of the crate's build time.
     #[inline(always)]
     #[must_use]
-    pub fn nearest<R: Real>(&self, c: &CellParams<R>, uv: Vec2<R>, octave: u32) -> [Feature<R, 2>; K] {
+    pub fn nearest<R: Real>(&self, c: &CellParams<R>, uv: Vec2<R>, octave: u32) -> [Feature<R, 2>; K]
+    where
+        Searches<K>: Home,
+    {
         let mut lattice = c.lattice;
         if octave > 0 {
             let shift = [0x0005_3a1b_u32.wrapping_mul(octave), 0x0003_c9e7_u32.wrapping_mul(octave)];
@@ -74,6 +81,27 @@ impl<const K: usize> Cells<K> {
                 Tuple([lattice.seed.0[0] + R::U::splat(shift[0]), lattice.seed.0[1] + R::U::splat(shift[1])]);
         }
         let (cell, local) = split(uv * c.scale);
-        nearest::<R, 2, 9, K>(&self.plan, &lattice, cell, local)
+        R::out_of_line::<Searches<K>, _>(SearchCall { plan: &self.plan, lattice: &lattice, cell, local })
+    }
+}
+
+/// The home of the search for `K` nearest points (see [`Cells::nearest`]).
+pub struct Searches<const K: usize>;
+
+worley_shade::homes! { k1 => Searches<1>, k2 => Searches<2>, k3 => Searches<3>, k4 => Searches<4> }
+
+/// One search, as [`Cells::nearest`] hands it to [`Real::out_of_line`].
+struct SearchCall<'a, R: Real, const K: usize> {
+    plan: &'a Plan,
+    lattice: &'a Lattice<R, 2>,
+    cell: Tuple<R::U, 2>,
+    local: Tuple<R, 2>,
+}
+
+impl<R: Real, const K: usize> LaneKernel for SearchCall<'_, R, K> {
+    type Output = [Feature<R, 2>; K];
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        nearest::<R, 2, 9, K>(self.plan, self.lattice, self.cell, self.local)
     }
 }

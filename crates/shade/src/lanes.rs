@@ -230,6 +230,10 @@ impl Real for F32x16 {
     fn lazy_select<B: Bundle<Self>>(m: M32x16, then: impl FnOnce() -> B, otherwise: B) -> B {
         if m.any() { then().zip(otherwise, &mut SelectZip(m)) } else { otherwise }
     }
+    #[inline(always)]
+    fn out_of_line<H: Home, F: LaneKernel>(routine: F) -> F::Output {
+        H::Unit::dispatch(routine)
+    }
 }
 
 impl Uint for U32x16 {
@@ -585,6 +589,34 @@ mod tests {
         match dispatch_wide(Twice(1.5)) {
             Ok(v) => assert!((Isa::active() != Isa::Baseline || !WIDE_COPIES) && v == 3.0),
             Err(Twice(x)) => assert!(Isa::active() == Isa::Baseline && WIDE_COPIES && x == 1.5),
+        }
+    }
+
+    #[test]
+    fn out_of_line_gives_the_inline_bits() {
+        struct Routines;
+        homes! { routines => Routines }
+        struct Routine(F32x16);
+        impl LaneKernel for Routine {
+            type Output = F32x16;
+            #[inline(always)]
+            fn run(self) -> F32x16 {
+                (self.0 * 3.0).sqrt().sin()
+            }
+        }
+        struct Caller;
+        impl LaneKernel for Caller {
+            type Output = (F32x16, F32x16);
+            #[inline(always)]
+            fn run(self) -> (F32x16, F32x16) {
+                let x = F32x16::ramp(0.5);
+                (Routine(x).run(), F32x16::out_of_line::<Routines, _>(Routine(x)))
+            }
+        }
+        for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
+            let (inline, called) = dispatch_on(isa, Caller);
+            assert_eq!(inline.to_bits(), called.to_bits(), "{isa:?}");
+            assert_ne!(called, F32x16::splat(0.0));
         }
     }
 

@@ -88,6 +88,16 @@ pub trait Real:
     /// result.
     fn lazy_select<B: Bundle<Self>>(m: Self::M, then: impl FnOnce() -> B, otherwise: B) -> B;
 
+    /// Runs `routine`, a large piece of work over `Self` that several kernels call: inline for
+    /// scalar and recorded values; for SIMD lanes as a call, the routine compiled once per
+    /// instruction set in `H`'s codegen unit (see [`Dispatcher`](crate::Dispatcher)) and run
+    /// on [`Isa::active`](crate::Isa::active), where inlined it would be optimised again in
+    /// every kernel that calls it. The same bits either way.
+    #[inline(always)]
+    fn out_of_line<H: crate::Home, F: crate::LaneKernel>(routine: F) -> F::Output {
+        routine.run()
+    }
+
     /// Zero.
     #[inline(always)]
     fn zero() -> Self {

@@ -112,6 +112,7 @@ pub struct Candidate<R: Real> {
     pub(crate) tag: R::U,
 }
 
+#[cfg(feature = "render")]
 impl<R: Real> Candidate<R> {
     /// A candidate with sort key `key` and payload `tag`.
     #[inline(always)]
@@ -449,6 +450,7 @@ pub fn nearest<R: Real, const D: usize, const N: usize, const K: usize>(
 /// The distances and cell ids of the `K` nearest feature points to the sample at `local` in
 /// `cell`, nearest first: [`nearest`]'s bits, without rebuilding the winners (the candidates
 /// carry their ids), for renderers that need no more.
+#[cfg(feature = "render")]
 #[inline(always)]
 #[must_use]
 pub(crate) fn nearest_ids<R: Real, const D: usize, const N: usize, const K: usize>(
@@ -488,6 +490,7 @@ fn search<R: Real, const D: usize, const N: usize, const K: usize>(
 }
 
 /// The distances and tags of the winners `best` (tags that are cell ids).
+#[cfg(feature = "render")]
 #[inline(always)]
 pub(crate) fn distances_ids<R: Real, const K: usize>(
     metric: Metric,

@@ -19,8 +19,10 @@
 //! let noise = Cellular::default().k(2).jitter(0.9).build()?;
 //! let s = noise.sample(&[3.25, 7.5])?;
 //! assert!(s.distances[0] <= s.distances[1]);
+//! # #[cfg(feature = "render")] {
 //! let field = noise.render(&worley_cellular::Region::image([0.0, 0.0], [64, 64], 0.125))?;
 //! assert_eq!(field.distances.len(), 64 * 64 * 2);
+//! # }
 //! # Ok::<(), worley_cellular::CellularError>(())
 //! ```
 //!
@@ -49,7 +51,7 @@
 //! ## Speed
 //!
 //! `cargo bench -p worley-cellular --bench peers` runs ours and the peers side by side (see
-//! the bench's docs for what each line does). [`Noise::render`] takes the region's rows in
+//! the bench's docs for what each line does). `Noise::render` takes the region's rows in
 //! bands; rows in the same cells share a table of each cell's feature point, hashed once, and
 //! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
 //! with the per-point path's bits; the per-point column is the same render at twice the
@@ -80,24 +82,22 @@
 //! 2D F2 and 3D F2 and 1.29x on 3D F1 (its `render_into` line: 1.70x), where noise-rs scaled
 //! 1.80x to 1.88x; on this VM such figures move by 10-30% from run to run. Without
 //! the fixed threshold, a render that allocates its output afresh can spend much of its time in
-//! page faults, depending on the allocator's state; [`Noise::render_into`] reuses a [`Field`]'s
+//! page faults, depending on the allocator's state; `Noise::render_into` reuses a `Field`'s
 //! buffers, as an animation would, and runs at the speeds above either way.
 //!
 //! ## Features
 //!
-//! `render` (on by default): [`Noise::render`] and [`Noise::render_into`]. Their SIMD kernels,
-//! 16 shapes of dimension and k, each for the baseline, AVX2 and AVX-512, are most of this
-//! crate's release build (about three quarters of its 45 minutes on one core here); a crate
-//! that only runs the search inside its own generic code, as `worley-materials` does, can
-//! depend on this one with `default-features = false`.
+//! `render` (on by default): `Noise::render` and `Noise::render_into`, with `Region` and
+//! `Field`. Their SIMD kernels (16 shapes of dimension and k, point by point on every
+//! instruction set and from tables on AVX2 and AVX-512) are nearly all of this crate's release
+//! build: 2692 s on one core here with them, 29 s without. A crate that only runs the search
+//! inside its own generic code, as `worley-materials` does, can depend on this one with
+//! `default-features = false`.
 //!
 //! ## Pictures
 //!
 //! `cargo run --release -p worley-cellular --example basis -- out/basis` renders F1, F2 - F1,
 //! F3 and cellnoise tile colours at 512x512 (they are in `docs/images/` of the repository).
-
-// Without `render`, the pieces the search shares with the region renderer go unused here.
-#![cfg_attr(not(feature = "render"), allow(dead_code))]
 
 pub mod basis;
 pub mod exact;
@@ -114,6 +114,8 @@ mod region;
 pub use basis::{Feature, Lattice, Motion, feature_at, nearest, split};
 pub use exact::{Plan, Search};
 pub use metric::Metric;
-pub use noise::{Cellular, CellularError, Field, Noise, Region, Sample};
+pub use noise::{Cellular, CellularError, Noise, Sample};
+#[cfg(feature = "render")]
+pub use noise::{Field, Region};
 pub use poisson::{DensityError, Poisson, PoissonFeature};
 pub use program::Input;

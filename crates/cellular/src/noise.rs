@@ -175,7 +175,7 @@ impl Cellular {
     }
 }
 
-/// A checked configuration, ready to sample and render.
+/// A checked configuration, ready to sample (and, with the `render` feature, to render).
 #[derive(Clone, Debug)]
 pub struct Noise {
     config: Cellular,
@@ -200,6 +200,7 @@ pub struct Sample {
     pub cellnoise: Vec<[f32; 3]>,
 }
 
+#[cfg(feature = "render")]
 /// A box of samples: `size[a]` samples along axis `a`, `spacing` apart, the first at `origin`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Region {
@@ -211,6 +212,7 @@ pub struct Region {
     pub spacing: f64,
 }
 
+#[cfg(feature = "render")]
 impl Region {
     /// A 2D image of `size[0]` x `size[1]` samples.
     #[must_use]
@@ -219,6 +221,7 @@ impl Region {
     }
 }
 
+#[cfg(feature = "render")]
 /// What [`Noise::render`] returns: per sample (first axis fastest), the `k` distances and ids.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Field {
@@ -393,7 +396,11 @@ impl Noise {
             Err(CellularError::Arity { expected: self.config.dims, got: n })
         }
     }
+}
 
+/// Region rendering, with the crate's `render` feature (on by default).
+#[cfg(feature = "render")]
+impl Noise {
     /// How region sample `index` (per axis) is split into cell and local offset: `q = frac0 +
     /// index * spacing` in f32, relative to the region origin's cell, then floor.
     fn region_axes(&self, region: &Region) -> Result<Vec<(i32, f32)>, CellularError> {
@@ -426,11 +433,7 @@ impl Noise {
         let sp = region.spacing as f32;
         Ok(axes.iter().zip(index).map(|(&axis, &i)| axis_point(axis, i, sp)).unzip())
     }
-}
 
-/// Region rendering, with the crate's `render` feature (on by default).
-#[cfg(feature = "render")]
-impl Noise {
     /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes, each
     /// cell's feature point made once per row (see the crate's `region` module). Sample
     /// `i` is exactly [`Noise::sample_split`] at [`Noise::region_point`]`(region, i)`, whatever
@@ -513,6 +516,7 @@ fn split_coordinate(x: f64) -> Result<(i32, f32), CellularError> {
     Ok((f as i32, (x - f) as f32))
 }
 
+#[cfg(feature = "render")]
 /// Sample `i` along an axis whose origin is `(cell, local)`: `q = local + i * spacing` in f32,
 /// then split by floor, exactly as the lanes of [`Noise::render`] compute it.
 fn axis_point((c0, f0): (i32, f32), i: u32, spacing: f32) -> (i32, f32) {

@@ -85,7 +85,8 @@ impl<const K: usize> Cells<K> {
     }
 }
 
-/// The home of the search for `K` nearest points (see [`Cells::nearest`]).
+/// The home of the search for `K` nearest points: where [`Cells::nearest`] compiles it for
+/// SIMD lanes (public only as that method's bound).
 pub struct Searches<const K: usize>;
 
 worley_shade::homes! { k1 => Searches<1>, k2 => Searches<2>, k3 => Searches<3>, k4 => Searches<4> }

@@ -90,9 +90,10 @@ pub trait Real:
 
     /// Runs `routine`, a large piece of work over `Self` that several kernels call: inline for
     /// scalar and recorded values; for SIMD lanes as a call, the routine compiled once per
-    /// instruction set in `H`'s codegen unit (see [`Dispatcher`](crate::Dispatcher)) and run
-    /// on [`Isa::active`](crate::Isa::active), where inlined it would be optimised again in
-    /// every kernel that calls it. The same bits either way.
+    /// instruction set in `H`'s codegen unit (see [`Dispatcher`](crate::Dispatcher); the
+    /// baseline only, in builds with debug assertions) and run on
+    /// [`Isa::active`](crate::Isa::active) whatever the caller's instruction set, where inlined
+    /// it would be optimised again in every kernel that calls it. The same bits either way.
     #[inline(always)]
     fn out_of_line<H: crate::Home, F: crate::LaneKernel>(routine: F) -> F::Output {
         routine.run()

@@ -200,8 +200,8 @@ pub struct Sample {
     pub cellnoise: Vec<[f32; 3]>,
 }
 
-#[cfg(feature = "render")]
 /// A box of samples: `size[a]` samples along axis `a`, `spacing` apart, the first at `origin`.
+#[cfg(feature = "render")]
 #[derive(Clone, Debug, PartialEq)]
 pub struct Region {
     /// The first sample, in cells.
@@ -221,8 +221,8 @@ impl Region {
     }
 }
 
-#[cfg(feature = "render")]
 /// What [`Noise::render`] returns: per sample (first axis fastest), the `k` distances and ids.
+#[cfg(feature = "render")]
 #[derive(Clone, Debug, PartialEq)]
 pub struct Field {
     /// Samples per axis.
@@ -516,9 +516,9 @@ fn split_coordinate(x: f64) -> Result<(i32, f32), CellularError> {
     Ok((f as i32, (x - f) as f32))
 }
 
-#[cfg(feature = "render")]
 /// Sample `i` along an axis whose origin is `(cell, local)`: `q = local + i * spacing` in f32,
 /// then split by floor, exactly as the lanes of [`Noise::render`] compute it.
+#[cfg(feature = "render")]
 fn axis_point((c0, f0): (i32, f32), i: u32, spacing: f32) -> (i32, f32) {
     let q = f0 + i as f32 * spacing;
     let fl = q.floor();

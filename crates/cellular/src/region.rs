@@ -8,8 +8,11 @@
 //! ([`Metric::rest_key`]). Each chunk of up to 16 samples in one cell then builds a candidate from
 //! two broadcasts (where the point lies along axis 0 from the chunk's cell, and that share) and its
 //! lanes' axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where
-//! a chunk needs them. The base block's candidates are gathered into one record per cell, so that a
-//! chunk finds them all in one place. Every row of a region is cut into the same chunks, so the
+//! a chunk needs them. The base block's points and ids are gathered into one record per cell when
+//! a table is made, so that a chunk finds them all in one place; its key shares, which change
+//! from row to row, are read from the table's lines in 1D and 2D, a run of consecutive entries
+//! per line of the block ([`Table::base_rest`]), and gathered into records per row in 3D (see
+//! [`Table::BY_LINE`]). Every row of a region is cut into the same chunks, so the
 //! chunks' cells and lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made
 //! in 1D to 3D with AVX2 or AVX-512, where they pay for their code.
 //!
@@ -300,8 +303,8 @@ fn put<T: Copy>(out: &mut [MaybeUninit<T>], v: &[T]) {
 /// The feature points of every cell a row's chunks can draw on, for the rows in one cell along
 /// the other axes: along axis 0 from `radius` cells before the row's first cell to `radius`
 /// after its last, one line for each offset of the other axes within `radius` (the base block,
-/// and the exact search's ring where it has one); for the row being rendered, each entry's
-/// share of the key along the other axes; and the same, for the base block, gathered per cell.
+/// and the exact search's ring where it has one), and the base block's points and ids gathered
+/// per cell; for the row being rendered, each entry's share of the key along the other axes.
 struct Table<const D: usize, const N: usize> {
     /// How far the table reaches from a chunk's cell along every axis: the base block's
     /// radius, or the exact search's where it looks further.
@@ -331,11 +334,21 @@ struct Table<const D: usize, const N: usize> {
     /// Per cell of the row, the base block's candidates' ids.
     cell_ids: Vec<[u32; N]>,
     /// Per cell of the row, the base block's candidates' key shares along the other axes
-    /// ([`Table::rest`]'s entries), for the row being rendered (zeros in 1D).
+    /// ([`Table::rest`]'s entries), for the row being rendered, where chunks do not read them
+    /// from the lines ([`Table::BY_LINE`]; empty there).
     cell_rest: Vec<[f32; N]>,
 }
 
 impl<const D: usize, const N: usize> Table<D, N> {
+    /// Whether chunks read the base block's key shares from the table's lines
+    /// ([`Table::base_rest`]) rather than from records gathered per cell and row
+    /// ([`Table::cell_rest`]): where LLVM writes a chunk's candidates out (the 3 or 5 of 1D, the
+    /// 9 of 2D), reading the lines saves the gather and costs one bounds check per line. In 3D
+    /// it keeps the 27 in a loop, where the lines cost a division and a check per candidate:
+    /// the 3D F1 kernel ran 1155 instructions a chunk with them (AVX2), 786 with records; 2D F1
+    /// 216 with the lines, 238 with records.
+    const BY_LINE: bool = N <= 9;
+
     /// An empty table reaching `radius` cells around chunks whose cells along axis 0 run from
     /// `cells.0` to `cells.1`.
     #[inline(always)]
@@ -360,7 +373,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
             id_at: [0; N],
             placed: vec![[0.0; N]; cells],
             cell_ids: vec![[0; N]; cells],
-            cell_rest: vec![[0.0; N]; cells],
+            cell_rest: vec![[0.0; N]; if Self::BY_LINE { 0 } else { cells }],
         };
         for (n, o) in offsets.iter().enumerate() {
             (table.offset_at[n], table.id_at[n]) = table.at(o);
@@ -431,7 +444,63 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&metric.rest_key(d).0);
             }
         }
-        gather_lines::<_, D, N>(&mut self.cell_rest, &self.rest, &self.id_at);
+        self.gather_rest();
+    }
+
+    /// Gathers the row's key shares into [`Table::cell_rest`], where chunks read them so.
+    #[inline(always)]
+    fn gather_rest(&mut self) {
+        if !Self::BY_LINE {
+            gather_lines::<_, D, N>(&mut self.cell_rest, &self.rest, &self.id_at);
+        }
+    }
+
+    /// The key shares along the other axes ([`Table::rest`]) of the base block's candidates
+    /// for a chunk in cell `at` of the row (from its first), line by line: the candidates of a
+    /// line of the block (`w` of them, the block's width along axis 0) are consecutive entries
+    /// of one line of the table, so candidate `n`'s share is entry `n % w` of run `n / w`. One
+    /// bounds check per line and chunk, where records gathered per cell took a copy per line,
+    /// row and cell. Empty in 1D, and where the shares are gathered ([`Table::BY_LINE`]).
+    #[inline(always)]
+    fn base_rest(&self, at: usize) -> [&[f32]; BASE_LINES] {
+        let w = const { 2 * block_radius(D, N) as usize + 1 };
+        const {
+            assert!(
+                !Self::BY_LINE || N / (2 * block_radius(D, N) as usize + 1) <= BASE_LINES,
+                "the base block fits"
+            )
+        };
+        array(
+            #[inline(always)]
+            |l| {
+                if D == 1 || !Self::BY_LINE || l >= N / w {
+                    return &[][..];
+                }
+                let first = self.id_at[l * w] + at;
+                &self.rest[first..first + w]
+            },
+        )
+    }
+
+    /// The base block's key shares for a chunk in cell `at` of the row, as it reads them: the
+    /// lines ([`Table::base_rest`]) and the cell's record ([`Table::cell_rest`]), one of them
+    /// empty or zero ([`Table::BY_LINE`]).
+    #[inline(always)]
+    fn shares(&self, at: usize) -> ([&[f32]; BASE_LINES], &[f32; N]) {
+        (self.base_rest(at), if Self::BY_LINE { const { &[0.0; N] } } else { &self.cell_rest[at] })
+    }
+
+    /// Base-block candidate `n`'s share, from [`Table::shares`] (0 in 1D).
+    #[inline(always)]
+    fn share((lines, record): &([&[f32]; BASE_LINES], &[f32; N]), n: usize) -> f32 {
+        let w = const { 2 * block_radius(D, N) as usize + 1 };
+        if D == 1 {
+            0.0
+        } else if Self::BY_LINE {
+            lines[n / w][n % w]
+        } else {
+            record[n]
+        }
     }
 
     /// The key of a feature point that lies at `placed` along axis 0 from the cell of lanes at
@@ -462,18 +531,18 @@ impl<const D: usize, const N: usize> Table<D, N> {
         local: Tuple<F32x16, D>,
     ) -> [(F32x16, U32x16); K] {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
-        let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], &self.cell_rest[at]);
+        let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let best: [Candidate<F32x16>; K] = if Selection::<N, K>::STREAMS {
             // Each candidate made where the network takes it: the best few stay in registers.
             Selection::<N, K>::streamed(
                 #[inline(always)]
-                |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
+                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             )
         } else {
             Selection::<N, K>::apply(Tuple::from_fn(
                 #[inline(always)]
-                |n| Self::candidate(metric, placed[n], rest[n], ids[n], local.0[0]),
+                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             ))
         };
         let best = settle::<F32x16, D, K>(
@@ -495,6 +564,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
     }
 }
 
+/// The most lines along axis 0 a base block has where chunks read them ([`Table::BY_LINE`]:
+/// 2D, radius 1).
+const BASE_LINES: usize = 3;
+
 /// Fills the per-cell records `records` from the table array `entries`, where candidate `n`'s
 /// entry for the row's first cell is at `at[n]` (and the next cell's at the next index), each
 /// value `v` as `f(n, v)`: candidate by candidate, so that each reads one run of `entries`.
@@ -514,7 +587,7 @@ fn gather<T: Copy, U, const N: usize>(
 
 /// [`gather`] without a change of values, line by line: the base block's candidates lie in
 /// lines of consecutive entries (as wide as the block along axis 0), so each record takes a
-/// line's values in one copy. Rows gather their key shares so, once per row.
+/// line's values in one copy.
 #[inline(always)]
 fn gather_lines<T: Copy, const D: usize, const N: usize>(
     records: &mut [[T; N]],
@@ -563,6 +636,30 @@ mod tests {
         }
         check::<1, 3>(1);
         check::<1, 5>(3);
+        check::<2, 9>(1);
+        check::<2, 9>(2);
+        check::<3, 27>(1);
+        check::<3, 27>(2);
+    }
+
+    #[test]
+    fn base_block_shares_read_as_chunks_read_them_are_each_candidates_entry() {
+        fn check<const D: usize, const N: usize>(radius: u32) {
+            let mut table = Table::<D, N>::new(radius, (5, 40));
+            table.rest = (0..table.rest.len()).map(|e| e as f32).collect();
+            table.gather_rest();
+            for at in 0..table.cell_ids.len() {
+                let shares = table.shares(at);
+                for n in 0..N {
+                    let want = table.rest[table.id_at[n] + at];
+                    assert_eq!(
+                        Table::<D, N>::share(&shares, n),
+                        want,
+                        "{D}D, radius {radius}, cell {at}, candidate {n}"
+                    );
+                }
+            }
+        }
         check::<2, 9>(1);
         check::<2, 9>(2);
         check::<3, 27>(1);

@@ -591,13 +591,18 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     )
 }
 
-/// The radius `r` of a block of `n = (2r+1)^d` cells, as a constant.
-pub(crate) const fn block_radius(d: usize, n: usize) -> i32 {
+/// The width `w = 2r+1` along each axis of a block of `n = w^d` cells, as a constant.
+pub(crate) const fn block_width(d: usize, n: usize) -> usize {
     let mut w: usize = 1;
     while w.pow(d as u32) < n {
         w += 2;
     }
-    (w as i32 - 1) / 2
+    w
+}
+
+/// The radius `r` of a block of `n = (2r+1)^d` cells, as a constant.
+pub(crate) const fn block_radius(d: usize, n: usize) -> i32 {
+    (block_width(d, n) as i32 - 1) / 2
 }
 
 /// The `n`-th offset of the `(2r+1)^D` block, first axis fastest.

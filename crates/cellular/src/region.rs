@@ -32,8 +32,8 @@ use worley_shade::lanes::LANES;
 use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, Real, Tuple, U32x16, Uint, array};
 
 use crate::basis::{
-    Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, cell_point, delta_along,
-    delta_from, distances_ids, half_past, nearest_ids, placed_along, settle,
+    Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, block_width, cell_point,
+    delta_along, delta_from, distances_ids, half_past, nearest_ids, placed_along, settle,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
@@ -358,14 +358,13 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let cells = last.wrapping_sub(first) as usize + 1;
         let entries = cells + 2 * radius as usize;
         let width = entries.div_ceil(LANES) * LANES;
-        let lines = (2 * radius as usize + 1).pow(D as u32 - 1);
+        let span = 2 * radius as usize + 1;
+        let lines = span.pow(D as u32 - 1);
         let mut table = Table {
             radius,
             first,
             width,
-            line_offsets: (0..lines)
-                .map(|m| block_offset::<D>(m * (2 * radius as usize + 1), radius))
-                .collect(),
+            line_offsets: (0..lines).map(|m| block_offset::<D>(m * span, radius)).collect(),
             offsets: vec![0.0; lines * D * width],
             ids: vec![0; lines * width],
             rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
@@ -463,13 +462,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// row and cell. Empty in 1D, and where the shares are gathered ([`Table::BY_LINE`]).
     #[inline(always)]
     fn base_rest(&self, at: usize) -> [&[f32]; BASE_LINES] {
-        let w = const { 2 * block_radius(D, N) as usize + 1 };
-        const {
-            assert!(
-                !Self::BY_LINE || N / (2 * block_radius(D, N) as usize + 1) <= BASE_LINES,
-                "the base block fits"
-            )
-        };
+        let w = const { block_width(D, N) };
+        const { assert!(!Self::BY_LINE || N / block_width(D, N) <= BASE_LINES, "the base block fits") };
         array(
             #[inline(always)]
             |l| {
@@ -493,7 +487,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// Base-block candidate `n`'s share, from [`Table::shares`] (0 in 1D).
     #[inline(always)]
     fn share((lines, record): &([&[f32]; BASE_LINES], &[f32; N]), n: usize) -> f32 {
-        let w = const { 2 * block_radius(D, N) as usize + 1 };
+        let w = const { block_width(D, N) };
         if D == 1 {
             0.0
         } else if Self::BY_LINE {
@@ -594,7 +588,7 @@ fn gather_lines<T: Copy, const D: usize, const N: usize>(
     entries: &[T],
     at: &[usize; N],
 ) {
-    let w = const { 2 * block_radius(D, N) as usize + 1 };
+    let w = const { block_width(D, N) };
     for (c, record) in records.iter_mut().enumerate() {
         for (line, values) in record.chunks_exact_mut(w).enumerate() {
             let start = at[line * w] + c;

@@ -275,6 +275,25 @@ impl<const N: usize, const K: usize> Selection<N, K> {
         best
     }
 
+    /// The minimum (`K = 1`) of the candidates whose bits are set in `among` (candidate `n` at
+    /// bit `n`; at least one): [`Selection::streamed`]'s bits, ties included, where every
+    /// candidate left out has a larger key, in every lane, than the least of those in `among`.
+    /// The running minimum keeps the first of equal keys, and what it skips it would never
+    /// have kept. A kernel that can bound the keys visits only the candidates that may win.
+    #[inline(always)]
+    #[must_use]
+    pub fn streamed_among<R: Real, T: Keyed<R>>(among: u32, candidate: impl Fn(usize) -> T) -> [T; K] {
+        assert!(K == 1 && N <= 32, "a minimum over at most 32 candidates"); // Folds away.
+        debug_assert!(among != 0 && among.checked_shr(N as u32).unwrap_or(0) == 0, "{among:#x} of {N}");
+        let mut best = [candidate(among.trailing_zeros() as usize); K];
+        let mut rest = among & (among - 1);
+        while rest != 0 {
+            insert(&mut best, candidate(rest.trailing_zeros() as usize));
+            rest &= rest - 1;
+        }
+        best
+    }
+
     /// The `K` smallest of `t`, in order: the network run on the long tuple.
     ///
     /// A layer of the network is the paper's pair of swizzles (the low slots and their
@@ -512,6 +531,38 @@ mod tests {
             assert!(Selection::<9, 2>::STREAMS && Selection::<27, 3>::STREAMS && Selection::<27, 4>::STREAMS);
             assert!(!Selection::<9, 4>::STREAMS, "the pruned sort takes fewer comparators there");
         }
+    }
+
+    /// `Selection::streamed_among` against `Selection::streamed` on keys with many ties, every
+    /// candidate left out larger than the least of those kept.
+    fn check_among<const N: usize>(seed: u32) {
+        let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
+        for _ in 0..2000 {
+            let t = tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32);
+            let least = t.0.iter().map(|c| c.key).fold(f32::INFINITY, f32::min);
+            // Every candidate of the least key, and any others the state's bits pick.
+            let among = (0..N).fold(state & ((1u64 << N) - 1) as u32, |m, n| {
+                if t.0[n].key == least { m | 1 << n } else { m }
+            });
+            let seen = |c: [Tagged; 1]| c.map(|c| (c.key, c.tag));
+            assert_eq!(
+                seen(Selection::<N, 1>::streamed_among::<f32, Tagged>(among, |n| {
+                    assert!(among & 1 << n != 0, "only candidates in {among:#x}, not {n}");
+                    t.0[n]
+                })),
+                seen(Selection::<N, 1>::streamed::<f32, Tagged>(|n| t.0[n])),
+                "n = {N}, among {among:#x}, keys {:?}",
+                t.0.map(|c| c.key)
+            );
+        }
+    }
+
+    #[test]
+    fn minima_among_the_candidates_that_can_win_are_the_minima_of_all() {
+        check_among::<3>(1);
+        check_among::<9>(2);
+        check_among::<27>(3);
+        check_among::<32>(4);
     }
 
     #[test]

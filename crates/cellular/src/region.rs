@@ -12,15 +12,19 @@
 //! a table is made, so that a chunk finds them all in one place; its key shares, which change
 //! from row to row, are read from the table's lines in 1D and 2D, a run of consecutive entries
 //! per line of the block ([`Table::base_rest`]), and gathered into records per row in 3D (see
-//! [`Table::BY_LINE`]). Every row of a region is cut into the same chunks, so the
-//! chunks' cells and lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made
-//! in 1D to 3D with AVX2 or AVX-512, where they pay for their code.
+//! [`Table::BY_LINE`]). In 3D a chunk that looks for its nearest point visits only the
+//! candidates that can be nearest to one of its lanes ([`Table::contenders`]). Every row of a
+//! region is cut into the same chunks, so the chunks' cells and lanes along axis 0 are found
+//! once per render ([`row_chunks`]). Tables are made in 1D to 3D with AVX2 or AVX-512, where
+//! they pay for their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
 //! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
 //! over the same candidates in the same order and the same exact search ([`settle`]), so every
-//! sample gets the per-point path's bits, ties included. Where the network allows, it runs
+//! sample gets the per-point path's bits, ties included. (The candidates a 3D chunk skips lose
+//! in every lane, and a running minimum keeps the first of equal keys, so skipping them keeps
+//! the bits: [`Selection::streamed_among`].) Where the network allows, it runs
 //! [streamed](Selection::streamed): each candidate is made where the network takes it, and only
 //! the best `k` are live at once (all 27 of a 3D chunk spilled to the stack otherwise). Rows
 //! with fewer than 16 samples per cell (a spacing above 1/16 cell), whose chunks would leave
@@ -212,7 +216,7 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
                 |metric| {
                     for part in band.chunks {
                         let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
-                        let found = table.nearest::<K>(plan, metric, &lat, c, l);
+                        let found = table.nearest::<K>(plan, metric, &lat, (c, l), part.span);
                         store(&found, part.start, part.len, distances, ids);
                     }
                 },
@@ -232,6 +236,8 @@ pub(crate) struct CellChunk {
     cell: u32,
     /// The lanes' local offsets along axis 0.
     local0: F32x16,
+    /// The least and the greatest of them.
+    span: (f32, f32),
 }
 
 /// The chunks of a row of `n` samples along axis 0, each in one cell (the same for every row
@@ -256,7 +262,9 @@ pub(crate) fn row_chunks(x0: (i32, f32), spacing: f32, n: usize) -> Vec<CellChun
         let local0 = F32x16::select(q.lt(F32x16::splat(next)), q - floor, F32x16::splat(at(0) - floor));
         let cell = (x0.0 as u32).wrapping_add(<f32 as Real>::to_i32(floor).0);
         let len = m.min(n - i);
-        chunks.push(CellChunk { start: i, len, cell, local0 });
+        let span =
+            local0.0.iter().fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        chunks.push(CellChunk { start: i, len, cell, local0, span });
         i += len;
     }
     chunks
@@ -348,6 +356,13 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// the 3D F1 kernel ran 1155 instructions a chunk with them (AVX2), 786 with records; 2D F1
     /// 216 with the lines, 238 with records.
     const BY_LINE: bool = N <= 9;
+
+    /// Whether chunks that look for their nearest point visit only the base block's
+    /// candidates that can be nearest ([`Table::contenders`]): in 3D, where the 27 ran in a
+    /// loop of 18 instructions a candidate (AVX2), and the F1 kernel went from 770
+    /// instructions a chunk to 550. (In 2D the 9 are written out one after the other; not
+    /// tried there.)
+    const PRUNES: bool = LANES < N && N <= 2 * LANES;
 
     /// An empty table reaching `radius` cells around chunks whose cells along axis 0 run from
     /// `cells.0` to `cells.1`.
@@ -512,22 +527,68 @@ impl<const D: usize, const N: usize> Table<D, N> {
         Candidate::new(Self::key(metric, placed, rest, local0), U32x16::splat(id))
     }
 
-    /// The `K` nearest of the chunk of samples at `local` in cells `cell`, all in one cell:
-    /// the per-point search's result, with the table's points as the base block's candidates.
-    /// `metric` is the plan's, [chosen](Metric::chosen) by the caller once per row.
+    /// The base block's candidates that can be nearest to a lane of a chunk in cell `at` of
+    /// the row whose lanes lie in `span` along axis 0, as bits (candidate `n` at bit `n`; all
+    /// of them with the Minkowski metric), where [`Table::PRUNES`]: every candidate left out
+    /// has, in every lane, a larger key than the chunk's own cell's candidate.
+    ///
+    /// A sample's delta along axis 0 to a point at `p` is `p - x` for its `x` in `span`, which
+    /// rounds monotonically, so as computed it lies between `p - hi` and `p - lo`. Every
+    /// metric's key but Minkowski's (whose power is not monotone to the last bit) grows with
+    /// the delta's size in floating point as well. So the own cell's key is at most its key
+    /// at the farther end, and another candidate's at least its key at the delta nearest zero:
+    /// where that exceeds the first, the candidate loses in every lane. In 3D that keeps
+    /// about 7 of the 27 for a chunk that spans its cell (a simulation at jitter 1), and fewer
+    /// for shorter chunks.
+    #[inline(always)]
+    fn contenders(&self, metric: Metric, at: usize, (lo, hi): (f32, f32)) -> u32 {
+        if let Metric::Minkowski(_) = metric {
+            return u32::MAX >> (32 - N);
+        }
+        let (placed, rest) = (&self.placed[at], &self.cell_rest[at]);
+        let own = N / 2;
+        let (after, before) = (delta_from(placed[own], hi), delta_from(placed[own], lo));
+        let most = F32x16::splat(metric.key_with_rest((-after).max(before), rest[own]));
+        // Two vectors of candidates, the second overlapping the first.
+        let bits = |from| self.contending(metric, at, from, (lo, hi), most);
+        bits(0) | bits(N - LANES) << (N - LANES)
+    }
+
+    /// Of base-block candidates `from..from + 16` of cell `at`, as bits, those whose keys at
+    /// samples in `span` along axis 0 can be as small as `most` ([`Table::contenders`]).
+    #[inline(always)]
+    fn contending(&self, metric: Metric, at: usize, from: usize, (lo, hi): (f32, f32), most: F32x16) -> u32 {
+        let lanes = |v: &[f32; N]| F32x16(v[from..from + LANES].try_into().expect("a lane's worth"));
+        let (p, r) = (lanes(&self.placed[at]), lanes(&self.cell_rest[at]));
+        let (after, before) = (delta_from(p, F32x16::splat(hi)), delta_from(p, F32x16::splat(lo)));
+        let least = metric.key_with_rest(after.max(-before).max(F32x16::splat(0.0)), r);
+        // `!(least > most)`: a NaN bound leaves its candidate in.
+        (!least.gt(most)).bits()
+    }
+
+    /// The `K` nearest of the chunk of samples at `local` in cells `cell`, all in one cell,
+    /// their lanes between `span.0` and `span.1` along axis 0: the per-point search's result,
+    /// with the table's points as the base block's candidates. `metric` is the plan's,
+    /// [chosen](Metric::chosen) by the caller once per row.
     #[inline(always)]
     fn nearest<const K: usize>(
         &self,
         plan: &Plan,
         metric: Metric,
         lat: &Lattice<F32x16, D>,
-        cell: Tuple<U32x16, D>,
-        local: Tuple<F32x16, D>,
+        (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
+        span: (f32, f32),
     ) -> [(F32x16, U32x16); K] {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
-        let best: [Candidate<F32x16>; K] = if Selection::<N, K>::STREAMS {
+        let best: [Candidate<F32x16>; K] = if K == 1 && Self::PRUNES {
+            Selection::<N, K>::streamed_among(
+                self.contenders(metric, at, span),
+                #[inline(always)]
+                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
+            )
+        } else if Selection::<N, K>::STREAMS {
             // Each candidate made where the network takes it: the best few stay in registers.
             Selection::<N, K>::streamed(
                 #[inline(always)]
@@ -658,6 +719,46 @@ mod tests {
         check::<2, 9>(2);
         check::<3, 27>(1);
         check::<3, 27>(2);
+    }
+
+    #[test]
+    fn candidates_left_out_lose_in_every_lane() {
+        let mut rng = crate::oracle::Rng(11);
+        let offsets = block_offsets::<3, 27>();
+        for metric in [Metric::Euclidean, Metric::SquaredEuclidean, Metric::Manhattan, Metric::Chebyshev] {
+            let (mut kept, trials) = (0, 3000);
+            for trial in 0..trials {
+                let mut table = Table::<3, 27>::new(1, (0, 0));
+                // Whole-cell points and samples at jitter 0 (ties), jittered ones otherwise.
+                let jitter = if trial % 4 == 0 { 0.0 } else { rng.unit() };
+                let (y, z) = if trial % 8 == 0 { (0.0, 0.5) } else { (rng.unit(), rng.unit()) };
+                for (n, o) in offsets.iter().enumerate() {
+                    let p = o.map(|c| c as f32 + 0.5 + jitter * (rng.unit() - 0.5));
+                    table.placed[0][n] = p[0];
+                    table.cell_rest[0][n] = metric.rest_key::<f32, 3>(Tuple([0.0, p[1] - y, p[2] - z]));
+                }
+                let lo = if trial % 2 == 0 { 0.0 } else { rng.unit() };
+                let hi = lo + (1.0 - lo) * if trial % 3 == 0 { 1.0 } else { rng.unit() };
+                let lanes: Vec<f32> =
+                    (0..LANES).map(|j| (lo + (hi - lo) * j as f32 / 15.0).min(hi)).chain([hi]).collect();
+                let among = table.contenders(metric, 0, (lo, hi));
+                kept += among.count_ones();
+                for &x in &lanes {
+                    let key = |n: usize| {
+                        metric.key_with_rest(delta_from(table.placed[0][n], x), table.cell_rest[0][n])
+                    };
+                    let least = (0..27).map(key).fold(f32::INFINITY, f32::min);
+                    for n in (0..27).filter(|&n| among & 1 << n == 0) {
+                        assert!(key(n) > least, "{metric:?}: candidate {n} left out at {x} in {lo}..{hi}");
+                    }
+                }
+            }
+            // Not every candidate kept: about 5 of 27 at jitter 1 for a whole cell.
+            let mean = f64::from(kept) / f64::from(trials);
+            assert!((1.0..12.0).contains(&mean), "{metric:?} keeps {mean} of 27 on average");
+        }
+        let table = Table::<3, 27>::new(1, (0, 0));
+        assert_eq!(table.contenders(Metric::Minkowski(3.0), 0, (0.0, 1.0)), (1 << 27) - 1, "all of them");
     }
 
     #[test]

@@ -137,6 +137,16 @@ impl M32x16 {
         }
         acc != 0
     }
+    /// The lanes as bits, lane `i` at bit `i`: for scalar code that visits the set lanes.
+    #[inline(always)]
+    #[must_use]
+    pub fn bits(self) -> u32 {
+        let mut bits = 0;
+        for i in 0..LANES {
+            bits |= (self.0[i] & 1) << i;
+        }
+        bits
+    }
     /// Whether lane `i` is set.
     #[inline(always)]
     #[must_use]
@@ -538,6 +548,18 @@ mod tests {
         for i in 0..LANES {
             assert_eq!(r.0[i], if i < 8 { i as f32 } else { 100.0 });
         }
+    }
+
+    #[test]
+    fn bits_read_every_lane() {
+        let ramp = F32x16::ramp(0.0);
+        for cut in 0..=LANES as u32 {
+            let below = ramp.lt(F32x16::splat(cut as f32));
+            assert_eq!(below.bits(), (1u64 << cut) as u32 - 1, "{cut}");
+            assert_eq!((!below).bits(), !((1u64 << cut) as u32 - 1) & 0xffff, "{cut}");
+        }
+        let thirds = F32x16(std::array::from_fn(|i| (i % 3) as f32)).lt(F32x16::splat(1.0));
+        assert_eq!(thirds.bits(), 0b1001_0010_0100_1001, "lanes 0, 3, ..., 15");
     }
 
     #[test]

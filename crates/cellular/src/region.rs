@@ -532,12 +532,11 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// of them with the Minkowski metric), where [`Table::PRUNES`]: every candidate left out
     /// has, in every lane, a larger key than the chunk's own cell's candidate.
     ///
-    /// A sample's delta along axis 0 to a point at `p` is `p - x` for its `x` in `span`, which
-    /// rounds monotonically, so as computed it lies between `p - hi` and `p - lo`. Every
-    /// metric's key but Minkowski's (whose power is not monotone to the last bit) grows with
-    /// the delta's size in floating point as well. So the own cell's key is at most its key
-    /// at the farther end, and another candidate's at least its key at the delta nearest zero:
-    /// where that exceeds the first, the candidate loses in every lane. In 3D that keeps
+    /// Every metric's key but Minkowski's (whose power is not monotone to the last bit) grows
+    /// with the size of the delta along axis 0 in floating point, so the own cell's key is at
+    /// most its key at the largest delta ([`delta_sizes`]), and another candidate's at least
+    /// its key at the smallest: where that exceeds the first, the candidate loses in every
+    /// lane. In 3D that keeps
     /// about 7 of the 27 for a chunk that spans its cell (a simulation at jitter 1), and fewer
     /// for shorter chunks.
     #[inline(always)]
@@ -547,8 +546,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
         }
         let (placed, rest) = (&self.placed[at], &self.cell_rest[at]);
         let own = N / 2;
-        let (after, before) = (delta_from(placed[own], hi), delta_from(placed[own], lo));
-        let most = F32x16::splat(metric.key_with_rest((-after).max(before), rest[own]));
+        let (_, largest) = delta_sizes(placed[own], (lo, hi));
+        let most = F32x16::splat(metric.key_with_rest(largest, rest[own]));
         // Two vectors of candidates, the second overlapping the first.
         let bits = |from| self.contending(metric, at, from, (lo, hi), most);
         bits(0) | bits(N - LANES) << (N - LANES)
@@ -560,8 +559,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
     fn contending(&self, metric: Metric, at: usize, from: usize, (lo, hi): (f32, f32), most: F32x16) -> u32 {
         let lanes = |v: &[f32; N]| F32x16(v[from..from + LANES].try_into().expect("a lane's worth"));
         let (p, r) = (lanes(&self.placed[at]), lanes(&self.cell_rest[at]));
-        let (after, before) = (delta_from(p, F32x16::splat(hi)), delta_from(p, F32x16::splat(lo)));
-        let least = metric.key_with_rest(after.max(-before).max(F32x16::splat(0.0)), r);
+        let (smallest, _) = delta_sizes(p, (lo, hi));
+        let least = metric.key_with_rest(smallest, r);
         // `!(least > most)`: a NaN bound leaves its candidate in.
         (!least.gt(most)).bits()
     }
@@ -617,6 +616,16 @@ impl<const D: usize, const N: usize> Table<D, N> {
         );
         distances_ids(metric, &best)
     }
+}
+
+/// The least and the greatest size, as computed, of the delta along axis 0 ([`delta_from`])
+/// from samples between `lo` and `hi` to a point at `p`: `p - x` rounds monotonically in `x`,
+/// so it lies between `p - hi` and `p - lo`, and its size between these (0 where they
+/// straddle it) and the larger of theirs.
+#[inline(always)]
+fn delta_sizes<R: Real>(p: R, (lo, hi): (f32, f32)) -> (R, R) {
+    let (after, before) = (delta_from(p, R::splat(hi)), delta_from(p, R::splat(lo)));
+    (after.max(-before).max(R::zero()), (-after).max(before))
 }
 
 /// The most lines along axis 0 a base block has where chunks read them ([`Table::BY_LINE`]:
@@ -753,7 +762,7 @@ mod tests {
                     }
                 }
             }
-            // Not every candidate kept: about 5 of 27 at jitter 1 for a whole cell.
+            // Not every candidate kept: about 7 of 27 at jitter 1 for a whole cell.
             let mean = f64::from(kept) / f64::from(trials);
             assert!((1.0..12.0).contains(&mean), "{metric:?} keeps {mean} of 27 on average");
         }

@@ -475,13 +475,16 @@ impl Noise {
             .collect();
         // Every row is cut into the same chunks along axis 0. Bands of rows write the buffers
         // in parallel (no serial zeroing first); rows of a band that share their cells share
-        // their feature points.
+        // their feature points. Each band is a task of its own: left to split adaptively, rayon
+        // ran up to a quarter of the bands as one task, which the other core could not share,
+        // and a core idled for about a tenth of a two-thread render.
         let chunks = row_chunks(axes[0], sp, row);
         let band = row * k * BAND_ROWS;
         distances.spare_capacity_mut()[..total]
             .par_chunks_mut(band)
             .zip(ids.spare_capacity_mut()[..total].par_chunks_mut(band))
             .zip(places.par_chunks(BAND_ROWS))
+            .with_max_len(1)
             .for_each(|((d, id), rows)| {
                 let band = Band {
                     noise: self,

@@ -49,7 +49,9 @@ pub(crate) fn native<S: Shader + Home>(
     let grid = view_grid(width, height);
     let n = channels.len();
     let mut data = vec![0f32; width as usize * height as usize * n];
-    data.par_chunks_mut(width as usize * n).enumerate().for_each(|(y, row)| {
+    // Each row a task of its own: rayon's adaptive splitting runs up to a quarter of the rows
+    // as one task, which an idle core cannot share.
+    data.par_chunks_mut(width as usize * n).enumerate().with_max_len(1).for_each(|(y, row)| {
         S::Unit::dispatch(Row { shader, layout, values, grid: &grid, y: y as u32, row, n });
     });
     Ok(Image { width, height, channels, data })

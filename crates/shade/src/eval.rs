@@ -328,7 +328,9 @@ impl Evaluator {
         let task = BATCH * BATCHES_PER_TASK;
         let mut outs: Vec<Vec<u32>> = self.output_types.iter().map(|_| vec![0u32; n]).collect();
         let targets: Vec<Target> = outs.iter_mut().map(|o| Target(o.as_mut_ptr())).collect();
-        (0..n.div_ceil(task)).into_par_iter().for_each(|t| {
+        // Each task on its own: rayon's adaptive splitting runs up to a quarter of them as one,
+        // which an idle core cannot share.
+        (0..n.div_ceil(task)).into_par_iter().with_max_len(1).for_each(|t| {
             let range = t * task..((t + 1) * task).min(n);
             dispatch(Chunk { ev: self, inputs: &cols, uniforms: uniforms.words(), outputs: &targets, range });
         });

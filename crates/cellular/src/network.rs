@@ -13,7 +13,9 @@
 //! from candidates made one at a time, as the network takes them.
 //! [`Network::sorting`] is Batcher's odd-even merge sort (any length); [`Network::selection`]
 //! keeps only the comparators that decide the first `k` outputs, or uses `k` insertion passes
-//! when that is smaller. Both are checked by the 0-1 principle.
+//! when that is smaller. Both are checked by the 0-1 principle, and the insertion networks
+//! (stable, so that a renderer may skip candidates that cannot be among the `k` best) against
+//! a stable sort on keys with ties.
 
 use worley_shade::{Real, Tuple, array};
 
@@ -136,9 +138,10 @@ impl Network {
         Network::selection_chosen(n, k).0
     }
 
-    /// Whether [`Network::selection`] of `k` out of `n` is the insertion network: a sort of
-    /// the first `k` slots and then, for each further slot `m`, the comparators `(k - 1, m)`,
-    /// `(k - 2, k - 1)`, ..., `(0, 1)`, because that takes fewer comparators than the pruned sort.
+    /// Whether [`Network::selection`] of `k` out of `n` is the insertion network: an insertion
+    /// sort of the first `k` slots and then, for each further slot `m`, the comparators
+    /// `(k - 1, m)`, `(k - 2, k - 1)`, ..., `(0, 1)`, because that takes fewer comparators than
+    /// the pruned sort. It is stable: of equal keys, the earlier slot's comes first.
     #[must_use]
     pub const fn selects_by_insertion(n: usize, k: usize) -> bool {
         Network::selection_chosen(n, k).1
@@ -153,20 +156,20 @@ impl Network {
         if inserting.count < pruned.count { (inserting, true) } else { (pruned, false) }
     }
 
-    /// Sorts the first `k` slots, then bubbles each further slot into them.
+    /// Bubbles each slot in turn into the sorted first ones, keeping `k`: slot `m` is compared
+    /// with slot `min(m, k) - 1`, then `(i - 1, i)` for `i` from there down to 1. (The first
+    /// `k` slots are so sorted by insertion.) A value moves only past strictly larger keys, so
+    /// the network is stable: of equal keys the earlier slot's comes first, and its first `k`
+    /// outputs are the `k` least by key and then slot, whatever else the other slots hold.
     const fn insertion(n: usize, k: usize) -> Network {
-        let head = Network::sorting(k);
         let mut seq = [(0u8, 0u8); MAX_COMPARATORS];
         let mut len = 0;
-        while len < head.count {
-            seq[len] = head.pairs[len];
-            len += 1;
-        }
-        let mut m = k;
+        let mut m = 1;
         while m < n {
-            seq[len] = ((k - 1) as u8, m as u8);
+            let top = if m < k { m } else { k };
+            seq[len] = ((top - 1) as u8, m as u8);
             len += 1;
-            let mut i = k - 1;
+            let mut i = top - 1;
             while i > 0 {
                 seq[len] = ((i - 1) as u8, i as u8);
                 len += 1;
@@ -262,10 +265,10 @@ impl<const N: usize, const K: usize> Selection<N, K> {
         if const { !Self::STREAMS } {
             return Self::apply(Tuple::from_fn(candidate));
         }
-        // Not `from_fn(&candidate)`: with a closure passed by reference, rustc 1.95 left
+        // Not `array(&candidate)`: with a closure passed by reference, rustc 1.95 left
         // `<&F as FnMut>::call_mut` uninlined in such kernels, and the release link failed.
         #[allow(clippy::redundant_closure)]
-        let mut best = Selection::<K, K>::apply(Tuple::from_fn(
+        let mut best = sorted_by_insertion(array(
             #[inline(always)]
             |i| candidate(i),
         ));
@@ -275,18 +278,29 @@ impl<const N: usize, const K: usize> Selection<N, K> {
         best
     }
 
-    /// The minimum (`K = 1`) of the candidates whose bits are set in `among` (candidate `n` at
-    /// bit `n`; at least one): [`Selection::streamed`]'s bits, ties included, where every
-    /// candidate left out has a larger key, in every lane, than the least of those in `among`.
-    /// The running minimum keeps the first of equal keys, and what it skips it would never
-    /// have kept. A kernel that can bound the keys visits only the candidates that may win.
+    /// The `K` smallest, in order, of the candidates whose bits are set in `among` (candidate
+    /// `n` at bit `n`; at least `K` of them): [`Selection::streamed`]'s bits, ties included,
+    /// where every candidate left out has a larger key, in every lane, than the `K`-th least
+    /// of those in `among`. Where the network streams, it keeps the `K` least by key and then
+    /// by index (it is stable), and what this skips is never among those. A kernel that can
+    /// bound the keys visits only the candidates that may be among the `K` nearest.
     #[inline(always)]
     #[must_use]
     pub fn streamed_among<R: Real, T: Keyed<R>>(among: u32, candidate: impl Fn(usize) -> T) -> [T; K] {
-        assert!(K == 1 && N <= 32, "a minimum over at most 32 candidates"); // Folds away.
-        debug_assert!(among != 0 && among.checked_shr(N as u32).unwrap_or(0) == 0, "{among:#x} of {N}");
-        let mut best = [candidate(among.trailing_zeros() as usize); K];
-        let mut rest = among & (among - 1);
+        assert!(Self::STREAMS && N <= 32, "a streamed selection of at most 32"); // Folds away.
+        debug_assert!(
+            among.count_ones() as usize >= K && among.checked_shr(N as u32).unwrap_or(0) == 0,
+            "{among:#x} of {N}, {K} kept"
+        );
+        let mut rest = among;
+        let mut best = sorted_by_insertion(array(
+            #[inline(always)]
+            |_| {
+                let n = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                candidate(n)
+            },
+        ));
         while rest != 0 {
             insert(&mut best, candidate(rest.trailing_zeros() as usize));
             rest &= rest - 1;
@@ -315,7 +329,7 @@ impl<const N: usize, const K: usize> Selection<N, K> {
     pub fn apply<R: Real, T: Keyed<R>>(t: Tuple<T, N>) -> [T; K] {
         const { assert!(K <= N, "a selection keeps at most its inputs") };
         if const { Self::NETWORK.count > UNROLLED && Self::CHOSEN.1 } {
-            let mut best = Selection::<K, K>::apply(Tuple::from_fn(
+            let mut best = sorted_by_insertion(array(
                 #[inline(always)]
                 |i| t.0[i],
             ));
@@ -350,6 +364,20 @@ impl<const N: usize, const K: usize> Selection<N, K> {
             |k| t.0[k],
         )
     }
+}
+
+/// `t` sorted by insertion, stably: the first comparators of an insertion network
+/// ([`Network::selects_by_insertion`]) in their order, `(m - 1, m)` down to `(0, 1)` for each
+/// slot `m`.
+#[inline(always)]
+fn sorted_by_insertion<R: Real, T: Keyed<R>, const K: usize>(t: [T; K]) -> [T; K] {
+    let mut t = t;
+    for m in 1..K {
+        for i in (1..=m).rev() {
+            (t[i - 1], t[i]) = compare(t[i - 1], t[i]);
+        }
+    }
+    t
 }
 
 /// Inserts `c` into the sorted `best`, dropping the largest: the insertion network's
@@ -534,35 +562,82 @@ mod tests {
     }
 
     /// `Selection::streamed_among` against `Selection::streamed` on keys with many ties, every
-    /// candidate left out larger than the least of those kept.
-    fn check_among<const N: usize>(seed: u32) {
+    /// candidate left out larger than the `K`-th least key.
+    fn check_among<const N: usize, const K: usize>(seed: u32) {
+        if !Selection::<N, K>::STREAMS {
+            return;
+        }
         let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
         for _ in 0..2000 {
             let t = tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32);
-            let least = t.0.iter().map(|c| c.key).fold(f32::INFINITY, f32::min);
-            // Every candidate of the least key, and any others the state's bits pick.
+            let mut keys = t.0.map(|c| c.key);
+            keys.sort_by(f32::total_cmp);
+            // Every candidate up to the `K`-th least key, and any others the state's bits pick.
             let among = (0..N).fold(state & ((1u64 << N) - 1) as u32, |m, n| {
-                if t.0[n].key == least { m | 1 << n } else { m }
+                if t.0[n].key <= keys[K - 1] { m | 1 << n } else { m }
             });
-            let seen = |c: [Tagged; 1]| c.map(|c| (c.key, c.tag));
+            let seen = |c: [Tagged; K]| c.map(|c| (c.key, c.tag));
             assert_eq!(
-                seen(Selection::<N, 1>::streamed_among::<f32, Tagged>(among, |n| {
+                seen(Selection::<N, K>::streamed_among::<f32, Tagged>(among, |n| {
                     assert!(among & 1 << n != 0, "only candidates in {among:#x}, not {n}");
                     t.0[n]
                 })),
-                seen(Selection::<N, 1>::streamed::<f32, Tagged>(|n| t.0[n])),
-                "n = {N}, among {among:#x}, keys {:?}",
+                seen(Selection::<N, K>::streamed::<f32, Tagged>(|n| t.0[n])),
+                "n = {N}, k = {K}, among {among:#x}, keys {:?}",
                 t.0.map(|c| c.key)
             );
         }
     }
 
     #[test]
-    fn minima_among_the_candidates_that_can_win_are_the_minima_of_all() {
-        check_among::<3>(1);
-        check_among::<9>(2);
-        check_among::<27>(3);
-        check_among::<32>(4);
+    fn selections_among_the_candidates_that_can_win_are_those_of_all() {
+        check_among::<3, 1>(1);
+        up_to_four!(check_among, 9, 2);
+        up_to_four!(check_among, 27, 3);
+        check_among::<32, 1>(4);
+        check_among::<32, 4>(5);
+    }
+
+    /// The `K` least of `t` by key, then by slot (a stable sort's first `K`).
+    fn stable_least<const N: usize, const K: usize>(t: &Tuple<Tagged, N>) -> [(f32, u32); K] {
+        let mut all = t.0.to_vec();
+        all.sort_by(|a, b| a.key.total_cmp(&b.key));
+        array(|k| (all[k].key, all[k].tag))
+    }
+
+    /// Where a selection streams (minima, insertion networks), the network and its streamed
+    /// form keep the `K` least by key and then by slot: on every input of keys 0 to 2 up to 9
+    /// slots, and on random keys with many ties beyond.
+    fn check_stable<const N: usize, const K: usize>(seed: u32) {
+        if !Selection::<N, K>::STREAMS {
+            return;
+        }
+        let check = |t: Tuple<Tagged, N>| {
+            let seen = |c: [Tagged; K]| c.map(|c| (c.key, c.tag));
+            let want = stable_least::<N, K>(&t);
+            assert_eq!(seen(Selection::<N, K>::apply(t)), want, "n = {N}, k = {K}");
+            assert_eq!(seen(Selection::<N, K>::streamed(|n| t.0[n])), want, "n = {N}, k = {K}");
+        };
+        if N <= 9 {
+            for code in 0..3u32.pow(N as u32) {
+                check(Tuple::from_fn(|i| Tagged {
+                    key: (code / 3u32.pow(i as u32) % 3) as f32,
+                    tag: i as u32,
+                }));
+            }
+        }
+        let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
+        for _ in 0..2000 {
+            check(tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32));
+        }
+    }
+
+    #[test]
+    fn streaming_selections_keep_the_earlier_of_equal_keys() {
+        up_to_four!(check_stable, 5, 1);
+        up_to_four!(check_stable, 9, 2);
+        up_to_four!(check_stable, 27, 3);
+        up_to_four!(check_stable, 81, 4);
     }
 
     #[test]

@@ -12,23 +12,23 @@
 //! a table is made, so that a chunk finds them all in one place; its key shares, which change
 //! from row to row, are read from the table's lines in 1D and 2D, a run of consecutive entries
 //! per line of the block ([`Table::base_rest`]), and gathered into records per row in 3D (see
-//! [`Table::BY_LINE`]). In 3D a chunk that looks for its nearest point visits only the
-//! candidates that can be nearest to one of its lanes ([`Table::contenders`]). Every row of a
-//! region is cut into the same chunks, so the chunks' cells and lanes along axis 0 are found
-//! once per render ([`row_chunks`]). Tables are made in 1D to 3D with AVX2 or AVX-512, where
-//! they pay for their code.
+//! [`Table::BY_LINE`]). In 3D a chunk visits only the candidates that can be among the `k`
+//! nearest to one of its lanes ([`Table::contenders`]). Every row of a region is cut into the
+//! same chunks, so the chunks' cells and lanes along axis 0 are found once per render
+//! ([`row_chunks`]). Tables are made in 1D to 3D with AVX2 or AVX-512, where they pay for
+//! their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
 //! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
 //! over the same candidates in the same order and the same exact search ([`settle`]), so every
-//! sample gets the per-point path's bits, ties included. (The candidates a 3D chunk skips lose
-//! in every lane, and a running minimum keeps the first of equal keys, so skipping them keeps
-//! the bits: [`Selection::streamed_among`].) Where the network allows, it runs
-//! [streamed](Selection::streamed): each candidate is made where the network takes it, and only
-//! the best `k` are live at once (all 27 of a 3D chunk spilled to the stack otherwise). Rows
-//! with fewer than 16 samples per cell (a spacing above 1/16 cell), whose chunks would leave
-//! lanes idle, take the per-point path itself.
+//! sample gets the per-point path's bits, ties included. (The candidates a 3D chunk skips are
+//! beaten by `k` others in every lane, and the streamed networks keep the first of equal keys,
+//! so skipping them keeps the bits: [`Selection::streamed_among`].) Where the network allows,
+//! it runs [streamed](Selection::streamed): each candidate is made where the network takes
+//! it, and only the best `k` are live at once (all 27 of a 3D chunk spilled to the stack
+//! otherwise). Rows with fewer than 16 samples per cell (a spacing above 1/16 cell), whose
+//! chunks would leave lanes idle, take the per-point path itself.
 
 use std::mem::MaybeUninit;
 
@@ -41,7 +41,7 @@ use crate::basis::{
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
-use crate::network::Selection;
+use crate::network::{Selection, insert};
 use crate::noise::Noise;
 
 /// Where a row of a region lies along the axes other than 0: the cell and the local offset
@@ -291,11 +291,16 @@ fn store<const K: usize>(
         }
         return;
     }
-    // Interleaved: sample after sample, its K values in a row.
-    for lane in 0..m {
-        for (k, (dist, cell_id)) in found.iter().enumerate() {
-            d[(i + lane) * K + k].write(dist.0[lane]);
-            id[(i + lane) * K + k].write(cell_id.0[lane]);
+    // Interleaved: sample after sample, its K values in a row. A whole vector's samples are
+    // a run of known length: no write checks its bounds (they took 26 instructions a sample
+    // for F2, a quarter of a 3D F2 render).
+    let (start, end) = (i * K, if m == LANES { (i + LANES) * K } else { (i + m) * K });
+    let (d, id) = (&mut d[start..end], &mut id[start..end]);
+    for (k, (dist, cell_id)) in found.iter().enumerate() {
+        let samples = d.chunks_exact_mut(K).zip(id.chunks_exact_mut(K));
+        for ((d, id), (&x, &c)) in samples.zip(dist.0.iter().zip(&cell_id.0)) {
+            d[k].write(x);
+            id[k].write(c);
         }
     }
 }
@@ -357,11 +362,11 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// 216 with the lines, 238 with records.
     const BY_LINE: bool = N <= 9;
 
-    /// Whether chunks that look for their nearest point visit only the base block's
-    /// candidates that can be nearest ([`Table::contenders`]): in 3D, where the 27 ran in a
-    /// loop of 18 instructions a candidate (AVX2), and the F1 kernel went from 770
-    /// instructions a chunk to 550. (In 2D the 9 are written out one after the other; not
-    /// tried there.)
+    /// Whether chunks visit only the base block's candidates that can be among their `K`
+    /// nearest points ([`Table::contenders`]): in 3D, where the 27 ran in a loop of 18
+    /// instructions a candidate (AVX2, F1), and the F1 kernel went from 770 instructions a
+    /// chunk to 550; a whole 3D F2 render took 17% fewer. (In 2D the 9 are written out one
+    /// after the other; not tried there.)
     const PRUNES: bool = LANES < N && N <= 2 * LANES;
 
     /// An empty table reaching `radius` cells around chunks whose cells along axis 0 run from
@@ -527,38 +532,64 @@ impl<const D: usize, const N: usize> Table<D, N> {
         Candidate::new(Self::key(metric, placed, rest, local0), U32x16::splat(id))
     }
 
-    /// The base block's candidates that can be nearest to a lane of a chunk in cell `at` of
-    /// the row whose lanes lie in `span` along axis 0, as bits (candidate `n` at bit `n`; all
-    /// of them with the Minkowski metric), where [`Table::PRUNES`]: every candidate left out
-    /// has, in every lane, a larger key than the chunk's own cell's candidate.
+    /// The base block's candidates that can be among the `K` nearest to a lane of a chunk in
+    /// cell `at` of the row whose lanes lie in `span` along axis 0, as bits (candidate `n` at
+    /// bit `n`; all of them with the Minkowski metric), where [`Table::PRUNES`]: every
+    /// candidate left out has, in every lane, a larger key than `K` of those kept.
     ///
     /// Every metric's key but Minkowski's (whose power is not monotone to the last bit) grows
-    /// with the size of the delta along axis 0 in floating point, so the own cell's key is at
-    /// most its key at the largest delta ([`delta_sizes`]), and another candidate's at least
-    /// its key at the smallest: where that exceeds the first, the candidate loses in every
-    /// lane. In 3D that keeps
-    /// about 7 of the 27 for a chunk that spans its cell (a simulation at jitter 1), and fewer
-    /// for shorter chunks.
+    /// with the size of the delta along axis 0 in floating point, so a candidate's key is at
+    /// most its key at the largest delta ([`delta_sizes`]) and at least its key at the
+    /// smallest. Of the own cell and the cells that share a face with it ([`bounding`]), the
+    /// `K` whose largest keys are least bound the `K`-th nearest key in every lane (for `K = 1`
+    /// the own cell alone, which is cheaper and nearly as tight): a candidate whose least key
+    /// exceeds that bound is not among the `K` nearest in any lane, and those `K` are kept. In
+    /// 3D that keeps about 7, 8, 11 and 14 of the 27 for F1 to F4 for a chunk that spans its
+    /// cell (a simulation at jitter 1), and fewer for shorter chunks.
     #[inline(always)]
-    fn contenders(&self, metric: Metric, at: usize, (lo, hi): (f32, f32)) -> u32 {
+    fn contenders<const K: usize>(&self, metric: Metric, at: usize, span: (f32, f32)) -> u32 {
         if let Metric::Minkowski(_) = metric {
             return u32::MAX >> (32 - N);
         }
         let (placed, rest) = (&self.placed[at], &self.cell_rest[at]);
-        let own = N / 2;
-        let (_, largest) = delta_sizes(placed[own], (lo, hi));
-        let most = F32x16::splat(metric.key_with_rest(largest, rest[own]));
+        let bound = if K == 1 {
+            Self::largest_key(metric, placed[N / 2], rest[N / 2], span)
+        } else {
+            let (cells, count) = const { bounding::<D, N>() };
+            let mut least = [f32::INFINITY; K];
+            for &n in &cells[..count] {
+                insert(&mut least, Self::largest_key(metric, placed[n], rest[n], span));
+            }
+            least[K - 1]
+        };
+        let most = F32x16::splat(bound);
         // Two vectors of candidates, the second overlapping the first.
-        let bits = |from| self.contending(metric, at, from, (lo, hi), most);
+        let bits = |from| Self::contending(metric, (placed, rest), from, span, most);
         bits(0) | bits(N - LANES) << (N - LANES)
     }
 
-    /// Of base-block candidates `from..from + 16` of cell `at`, as bits, those whose keys at
-    /// samples in `span` along axis 0 can be as small as `most` ([`Table::contenders`]).
+    /// The key at the largest delta along axis 0 from samples in `span` of a point at `placed`
+    /// there ([`placed_along`]) whose key share along the other axes is `rest`: at least its
+    /// key at every sample there ([`Table::contenders`]).
     #[inline(always)]
-    fn contending(&self, metric: Metric, at: usize, from: usize, (lo, hi): (f32, f32), most: F32x16) -> u32 {
+    fn largest_key(metric: Metric, placed: f32, rest: f32, span: (f32, f32)) -> f32 {
+        let (_, largest) = delta_sizes(placed, span);
+        metric.key_with_rest(largest, rest)
+    }
+
+    /// Of base-block candidates `from..from + 16` of a cell, whose points along axis 0 and key
+    /// shares are `placed` and `rest`, as bits, those whose keys at samples in `span` along
+    /// axis 0 can be as small as `most` ([`Table::contenders`]).
+    #[inline(always)]
+    fn contending(
+        metric: Metric,
+        (placed, rest): (&[f32; N], &[f32; N]),
+        from: usize,
+        (lo, hi): (f32, f32),
+        most: F32x16,
+    ) -> u32 {
         let lanes = |v: &[f32; N]| F32x16(v[from..from + LANES].try_into().expect("a lane's worth"));
-        let (p, r) = (lanes(&self.placed[at]), lanes(&self.cell_rest[at]));
+        let (p, r) = (lanes(placed), lanes(rest));
         let (smallest, _) = delta_sizes(p, (lo, hi));
         let least = metric.key_with_rest(smallest, r);
         // `!(least > most)`: a NaN bound leaves its candidate in.
@@ -581,9 +612,9 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
-        let best: [Candidate<F32x16>; K] = if K == 1 && Self::PRUNES {
+        let best: [Candidate<F32x16>; K] = if Self::PRUNES && Selection::<N, K>::STREAMS {
             Selection::<N, K>::streamed_among(
-                self.contenders(metric, at, span),
+                self.contenders::<K>(metric, at, span),
                 #[inline(always)]
                 |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             )
@@ -626,6 +657,27 @@ impl<const D: usize, const N: usize> Table<D, N> {
 fn delta_sizes<R: Real>(p: R, (lo, hi): (f32, f32)) -> (R, R) {
     let (after, before) = (delta_from(p, R::splat(hi)), delta_from(p, R::splat(lo)));
     (after.max(-before).max(R::zero()), (-after).max(before))
+}
+
+/// The base block's own cell and the cells that share a face with it, by index in block
+/// order, and how many there are: where [`Table::contenders`] bounds the `K`-th nearest key.
+const fn bounding<const D: usize, const N: usize>() -> ([usize; 9], usize) {
+    let offsets = block_offsets::<D, N>();
+    let mut cells = [0; 9];
+    let (mut n, mut count) = (0, 0);
+    while n < N && count < cells.len() {
+        let (mut a, mut size) = (0, 0);
+        while a < D {
+            size += offsets[n][a].unsigned_abs();
+            a += 1;
+        }
+        if size <= 1 {
+            cells[count] = n;
+            count += 1;
+        }
+        n += 1;
+    }
+    (cells, count)
 }
 
 /// The most lines along axis 0 a base block has where chunks read them ([`Table::BY_LINE`]:
@@ -730,12 +782,13 @@ mod tests {
         check::<3, 27>(2);
     }
 
-    #[test]
-    fn candidates_left_out_lose_in_every_lane() {
-        let mut rng = crate::oracle::Rng(11);
+    /// `Table::contenders::<K>` on random 3D cells: every candidate left out has a larger key
+    /// than the `K`-th least in every lane; on average `kept` of the 27 are kept.
+    fn check_contenders<const K: usize>(kept: std::ops::Range<f64>) {
+        let mut rng = crate::oracle::Rng(11 + K as u64);
         let offsets = block_offsets::<3, 27>();
         for metric in [Metric::Euclidean, Metric::SquaredEuclidean, Metric::Manhattan, Metric::Chebyshev] {
-            let (mut kept, trials) = (0, 3000);
+            let (mut total, trials) = (0, 3000);
             for trial in 0..trials {
                 let mut table = Table::<3, 27>::new(1, (0, 0));
                 // Whole-cell points and samples at jitter 0 (ties), jittered ones otherwise.
@@ -750,24 +803,40 @@ mod tests {
                 let hi = lo + (1.0 - lo) * if trial % 3 == 0 { 1.0 } else { rng.unit() };
                 let lanes: Vec<f32> =
                     (0..LANES).map(|j| (lo + (hi - lo) * j as f32 / 15.0).min(hi)).chain([hi]).collect();
-                let among = table.contenders(metric, 0, (lo, hi));
-                kept += among.count_ones();
+                let among = table.contenders::<K>(metric, 0, (lo, hi));
+                total += among.count_ones();
                 for &x in &lanes {
                     let key = |n: usize| {
                         metric.key_with_rest(delta_from(table.placed[0][n], x), table.cell_rest[0][n])
                     };
-                    let least = (0..27).map(key).fold(f32::INFINITY, f32::min);
+                    let mut keys: Vec<f32> = (0..27).map(key).collect();
+                    keys.sort_by(f32::total_cmp);
                     for n in (0..27).filter(|&n| among & 1 << n == 0) {
-                        assert!(key(n) > least, "{metric:?}: candidate {n} left out at {x} in {lo}..{hi}");
+                        assert!(
+                            key(n) > keys[K - 1],
+                            "{metric:?}, k = {K}: {n} left out at {x} in {lo}..{hi}"
+                        );
                     }
                 }
             }
-            // Not every candidate kept: about 7 of 27 at jitter 1 for a whole cell.
-            let mean = f64::from(kept) / f64::from(trials);
-            assert!((1.0..12.0).contains(&mean), "{metric:?} keeps {mean} of 27 on average");
+            let mean = f64::from(total) / f64::from(trials);
+            assert!(kept.contains(&mean), "{metric:?} keeps {mean} of 27 on average for k = {K}");
         }
         let table = Table::<3, 27>::new(1, (0, 0));
-        assert_eq!(table.contenders(Metric::Minkowski(3.0), 0, (0.0, 1.0)), (1 << 27) - 1, "all of them");
+        assert_eq!(
+            table.contenders::<K>(Metric::Minkowski(3.0), 0, (0.0, 1.0)),
+            (1 << 27) - 1,
+            "all of them"
+        );
+    }
+
+    #[test]
+    fn candidates_left_out_are_beaten_by_k_others_in_every_lane() {
+        // Not every candidate kept: about 7, 8, 11 and 14 of 27 at jitter 1 for a whole cell.
+        check_contenders::<1>(1.0..12.0);
+        check_contenders::<2>(2.0..14.0);
+        check_contenders::<3>(3.0..17.0);
+        check_contenders::<4>(4.0..20.0);
     }
 
     #[test]

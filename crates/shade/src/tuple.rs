@@ -10,7 +10,8 @@ use std::ops::{Add, Div, Index, Mul, Neg, Sub};
 
 use crate::real::{Bundle, LeafZip, Mask, Real};
 
-/// `[f(0), f(1), ..., f(N - 1)]`, always inlined.
+/// `[f(0), f(1), ..., f(N - 1)]`, always inlined, `f` called in that order (so a closure with
+/// state may hand out values one after the other).
 ///
 /// `std::array::from_fn` and `<[T; N]>::map` go through closures the compiler does not always
 /// inline; in lane code that puts each element behind a call compiled for the baseline

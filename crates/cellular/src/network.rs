@@ -529,21 +529,43 @@ mod tests {
         check_random::<16, 16>(5);
     }
 
-    /// `Selection::streamed` against `Selection::apply` on keys with many ties (four values),
-    /// payloads telling equal keys apart: the same candidates out, in the same order.
+    /// The `K` least of `t` by key, then by slot (a stable sort's first `K`).
+    fn stable_least<const N: usize, const K: usize>(t: &Tuple<Tagged, N>) -> [(f32, u32); K] {
+        let mut all = t.0.to_vec();
+        all.sort_by(|a, b| a.key.total_cmp(&b.key));
+        array(|k| (all[k].key, all[k].tag))
+    }
+
+    /// `Selection::streamed` against `Selection::apply` on keys with many ties, payloads
+    /// telling equal keys apart: the same candidates out, in the same order; and where a
+    /// selection streams (minima, insertion networks), the `K` least by key and then by slot.
+    /// On every input of keys 0 to 2 up to 9 slots, and on random keys of four values.
     fn check_streamed<const N: usize, const K: usize>(seed: u32) {
+        let check = |t: Tuple<Tagged, N>| {
+            let seen = |c: [Tagged; K]| c.map(|c| (c.key, c.tag));
+            let (streamed, applied) =
+                (seen(Selection::<N, K>::streamed(|n| t.0[n])), seen(Selection::<N, K>::apply(t)));
+            assert_eq!(streamed, applied, "n = {N}, k = {K}, keys {:?}", t.0.map(|c| c.key));
+            if Selection::<N, K>::STREAMS {
+                assert_eq!(applied, stable_least::<N, K>(&t), "n = {N}, k = {K}: not stable");
+            }
+        };
+        if N <= 9 {
+            for code in 0..3u32.pow(N as u32) {
+                check(Tuple::from_fn(|i| Tagged {
+                    key: (code / 3u32.pow(i as u32) % 3) as f32,
+                    tag: i as u32,
+                }));
+            }
+        }
         let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
-        for _ in 0..500 {
-            let t = tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32);
-            let streamed = Selection::<N, K>::streamed::<f32, Tagged>(|n| t.0[n]);
-            let applied = Selection::<N, K>::apply::<f32, Tagged>(t);
-            let seen = |c: &[Tagged; K]| c.map(|c| (c.key, c.tag));
-            assert_eq!(seen(&streamed), seen(&applied), "n = {N}, k = {K}, keys {:?}", t.0.map(|c| c.key));
+        for _ in 0..2000 {
+            check(tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32));
         }
     }
 
     #[test]
-    fn streamed_selections_give_the_networks_bits_ties_included() {
+    fn streamed_selections_give_the_networks_bits_and_keep_the_earlier_of_equal_keys() {
         check_streamed::<3, 1>(1);
         check_streamed::<3, 2>(1);
         check_streamed::<3, 3>(1);
@@ -596,48 +618,6 @@ mod tests {
         up_to_four!(check_among, 27, 3);
         check_among::<32, 1>(4);
         check_among::<32, 4>(5);
-    }
-
-    /// The `K` least of `t` by key, then by slot (a stable sort's first `K`).
-    fn stable_least<const N: usize, const K: usize>(t: &Tuple<Tagged, N>) -> [(f32, u32); K] {
-        let mut all = t.0.to_vec();
-        all.sort_by(|a, b| a.key.total_cmp(&b.key));
-        array(|k| (all[k].key, all[k].tag))
-    }
-
-    /// Where a selection streams (minima, insertion networks), the network and its streamed
-    /// form keep the `K` least by key and then by slot: on every input of keys 0 to 2 up to 9
-    /// slots, and on random keys with many ties beyond.
-    fn check_stable<const N: usize, const K: usize>(seed: u32) {
-        if !Selection::<N, K>::STREAMS {
-            return;
-        }
-        let check = |t: Tuple<Tagged, N>| {
-            let seen = |c: [Tagged; K]| c.map(|c| (c.key, c.tag));
-            let want = stable_least::<N, K>(&t);
-            assert_eq!(seen(Selection::<N, K>::apply(t)), want, "n = {N}, k = {K}");
-            assert_eq!(seen(Selection::<N, K>::streamed(|n| t.0[n])), want, "n = {N}, k = {K}");
-        };
-        if N <= 9 {
-            for code in 0..3u32.pow(N as u32) {
-                check(Tuple::from_fn(|i| Tagged {
-                    key: (code / 3u32.pow(i as u32) % 3) as f32,
-                    tag: i as u32,
-                }));
-            }
-        }
-        let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
-        for _ in 0..2000 {
-            check(tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32));
-        }
-    }
-
-    #[test]
-    fn streaming_selections_keep_the_earlier_of_equal_keys() {
-        up_to_four!(check_stable, 5, 1);
-        up_to_four!(check_stable, 9, 2);
-        up_to_four!(check_stable, 27, 3);
-        up_to_four!(check_stable, 81, 4);
     }
 
     #[test]

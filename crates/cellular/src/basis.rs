@@ -572,11 +572,9 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     best: [Candidate<R>; K],
     ring: impl Fn([i32; D]) -> Candidate<R>,
 ) -> [Candidate<R>; K] {
-    if plan.exact_radius <= plan.base_radius {
+    let Some(unsure) = unsure(plan, metric, jitter, local, &best) else {
         return best;
-    }
-    let bound = outside_key(metric, jitter, local, plan.base_radius as f32);
-    let unsure = best[K - 1].key.gt(bound);
+    };
     R::lazy_select(
         unsure,
         #[inline(always)]
@@ -589,6 +587,24 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
         },
         best,
     )
+}
+
+/// The lanes whose `K` best `best` of the base block an exact plan's wider search must settle:
+/// those whose `K`-th key exceeds every key from outside the block ([`outside_key`]); `None`
+/// where the plan searches no further than the block. No lane with a NaN key is unsure.
+#[inline(always)]
+pub(crate) fn unsure<R: Real, const D: usize, const K: usize>(
+    plan: &Plan,
+    metric: Metric,
+    jitter: R,
+    local: Tuple<R, D>,
+    best: &[Candidate<R>; K],
+) -> Option<R::M> {
+    if plan.exact_radius <= plan.base_radius {
+        return None;
+    }
+    let bound = outside_key(metric, jitter, local, plan.base_radius as f32);
+    Some(best[K - 1].key.gt(bound))
 }
 
 /// The width `w = 2r+1` along each axis of a block of `n = w^d` cells, as a constant.

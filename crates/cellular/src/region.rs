@@ -21,10 +21,12 @@
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
 //! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
-//! over the same candidates in the same order and the same exact search ([`settle`]), so every
-//! sample gets the per-point path's bits, ties included. (The candidates a 3D chunk skips are
-//! beaten by `k` others in every lane, and the streamed networks keep the first of equal keys,
-//! so skipping them keeps the bits: [`Selection::streamed_among`].) Where the network allows,
+//! over the same candidates in the same order and the same exact search
+//! ([`settle`](crate::basis::settle)), so every sample gets the per-point path's bits, ties
+//! included. (The candidates a 3D chunk skips are beaten by `k` others in every lane, and the
+//! streamed networks keep the first of equal keys, so skipping them keeps the bits:
+//! [`Selection::streamed_among`]; the ring cells a chunk's search skips cannot enter its `k`
+//! best: [`Table::ring_inserted`].) Where the network allows,
 //! it runs [streamed](Selection::streamed): each candidate is made where the network takes
 //! it, and only the best `k` are live at once (all 27 of a 3D chunk spilled to the stack
 //! otherwise). Rows with fewer than 16 samples per cell (a spacing above 1/16 cell), whose
@@ -33,11 +35,11 @@
 use std::mem::MaybeUninit;
 
 use worley_shade::lanes::LANES;
-use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, Real, Tuple, U32x16, Uint, array};
+use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, M32x16, Real, Tuple, U32x16, Uint, array};
 
 use crate::basis::{
     Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, block_width, cell_point,
-    delta_along, delta_from, distances_ids, half_past, nearest_ids, placed_along, settle,
+    delta_along, delta_from, distances_ids, half_past, nearest_ids, placed_along, unsure,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
@@ -184,7 +186,10 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for PointBand<'_
 /// along the other axes share one table's feature points.
 struct TableBand<'a, const D: usize, const N: usize, const K: usize>(Band<'a>);
 
-impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_, D, N, K> {
+impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_, D, N, K>
+where
+    Shape<D, K>: Home,
+{
     type Output = ();
     #[inline(always)]
     fn run(self) {
@@ -200,7 +205,7 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for TableBand<'_
             (Some(first), Some(last)) => (first.cell, last.cell),
             _ => unreachable!("a row has samples"),
         };
-        let mut table = Table::<D, N>::new(plan.exact_radius, ends);
+        let mut table = Table::<D, N>::new(plan.exact_radius, plan.ring_offsets::<D>(), ends);
         let mut hashed: Option<[i32; 4]> = None;
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
@@ -340,6 +345,9 @@ struct Table<const D: usize, const N: usize> {
     offset_at: [usize; N],
     /// Per candidate, the index of its id and key share for a chunk in the row's first cell.
     id_at: [usize; N],
+    /// The exact search's ring, in its order: where each cell's entries lie for a chunk in the
+    /// row's first cell (empty where the search has no ring).
+    ring: Vec<RingCell>,
     /// Per cell of the row (from its first), the base block's candidates in block order: where
     /// each feature point lies along axis 0 from the cell ([`placed_along`]). A record per cell,
     /// so that a chunk finds its candidates with one bounds check, not one per candidate.
@@ -370,9 +378,9 @@ impl<const D: usize, const N: usize> Table<D, N> {
     const PRUNES: bool = LANES < N && N <= 2 * LANES;
 
     /// An empty table reaching `radius` cells around chunks whose cells along axis 0 run from
-    /// `cells.0` to `cells.1`.
+    /// `cells.0` to `cells.1`, with the exact search's `ring` (within `radius`).
     #[inline(always)]
-    fn new(radius: u32, (first, last): (u32, u32)) -> Self {
+    fn new(radius: u32, ring: impl Iterator<Item = [i32; D]>, (first, last): (u32, u32)) -> Self {
         let radius = (radius as i32).max(block_radius(D, N));
         let offsets = const { block_offsets::<D, N>() };
         let cells = last.wrapping_sub(first) as usize + 1;
@@ -390,6 +398,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
             rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
             offset_at: [0; N],
             id_at: [0; N],
+            ring: Vec::new(),
             placed: vec![[0.0; N]; cells],
             cell_ids: vec![[0; N]; cells],
             cell_rest: vec![[0.0; N]; if Self::BY_LINE { 0 } else { cells }],
@@ -397,6 +406,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
         for (n, o) in offsets.iter().enumerate() {
             (table.offset_at[n], table.id_at[n]) = table.at(o);
         }
+        table.ring = ring
+            .map(|o| {
+                let (offset_at, id_at) = table.at(&o);
+                RingCell { offset_at, id_at, centre0: half_past(o[0] as f32) }
+            })
+            .collect();
         table
     }
 
@@ -577,6 +592,47 @@ impl<const D: usize, const N: usize> Table<D, N> {
         metric.key_with_rest(largest, rest)
     }
 
+    /// The key at the smallest delta along axis 0 from samples in `span` of a point at
+    /// `placed` there whose key share along the other axes is `rest`: at most its key at every
+    /// sample there ([`Table::ring_inserted`]).
+    #[inline(always)]
+    fn least_key(metric: Metric, placed: f32, rest: f32, span: (f32, f32)) -> f32 {
+        let (least, _) = delta_sizes(placed, span);
+        if D == 1 { metric.key(Tuple([least])) } else { metric.key_with_rest(least, rest) }
+    }
+
+    /// `best` with the exact search's ring inserted for a chunk in cell `at` of the row whose
+    /// lanes lie at `local0`, between `span.0` and `span.1`, along axis 0: in the lanes
+    /// `unsure`, every ring cell's candidate inserted in ring order, as the per-point search
+    /// does ([`settle`](crate::basis::settle)), with the table's points. A ring cell whose
+    /// least key over the span ([`Table::least_key`]) exceeds the largest `K`-th key of those
+    /// lanes is skipped: the `K`-th key only falls as candidates go in, and [`insert`] leaves
+    /// the best as they are for a candidate whose key is above it, so every unsure lane gets
+    /// the same bits. (Unsure lanes hold no NaN key. With the Minkowski metric, whose key is
+    /// not monotone in the delta to the last bit, none is skipped.)
+    #[inline(always)]
+    fn ring_inserted<const K: usize>(
+        &self,
+        metric: Metric,
+        at: usize,
+        (local0, span): (F32x16, (f32, f32)),
+        mut best: [Candidate<F32x16>; K],
+        unsure: M32x16,
+    ) -> [Candidate<F32x16>; K] {
+        let worst = F32x16::select(unsure, best[K - 1].key, F32x16::splat(f32::NEG_INFINITY));
+        let worst = worst.0.iter().fold(f32::NEG_INFINITY, |a, &b| a.max(b));
+        let skips = !matches!(metric, Metric::Minkowski(_));
+        for cell in &self.ring {
+            let placed = placed_along(self.offsets[at + cell.offset_at], cell.centre0);
+            let rest = if D == 1 { 0.0 } else { self.rest[at + cell.id_at] };
+            if skips && Self::least_key(metric, placed, rest, span) > worst {
+                continue;
+            }
+            insert(&mut best, Self::candidate(metric, placed, rest, self.ids[at + cell.id_at], local0));
+        }
+        best
+    }
+
     /// Of base-block candidates `from..from + 16` of a cell, whose points along axis 0 and key
     /// shares are `placed` and `rest`, as bits, those whose keys at samples in `span` along
     /// axis 0 can be as small as `most` ([`Table::contenders`]).
@@ -608,7 +664,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
         lat: &Lattice<F32x16, D>,
         (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
         span: (f32, f32),
-    ) -> [(F32x16, U32x16); K] {
+    ) -> [(F32x16, U32x16); K]
+    where
+        Shape<D, K>: Home,
+    {
         let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
@@ -630,22 +689,59 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             ))
         };
-        let best = settle::<F32x16, D, K>(
-            plan,
-            metric,
-            lat.jitter,
-            local,
-            best,
-            #[inline(always)]
-            |o| {
-                let (offset_at, id_at) = self.at(&o);
-                let (offset_at, id_at) = (at + offset_at, at + id_at);
-                let placed = placed_along(self.offsets[offset_at], half_past(o[0] as f32));
-                let rest = if D == 1 { 0.0 } else { self.rest[id_at] };
-                Self::candidate(metric, placed, rest, self.ids[id_at], local.0[0])
-            },
-        );
+        // The exact search's ring, where a lane needs it, out of line: inlined into the chunk
+        // loop, whose every step carries the `K` best, it made LLVM's release build of the
+        // crate several times slower.
+        let best = match unsure::<F32x16, D, K>(plan, metric, lat.jitter, local, &best) {
+            None => best,
+            Some(unsure) => F32x16::lazy_select(
+                unsure,
+                #[inline(always)]
+                || {
+                    let ring = RingSearch { table: self, metric, at, local0: local.0[0], span, best, unsure };
+                    F32x16::out_of_line::<Shape<D, K>, _>(ring)
+                },
+                best,
+            ),
+        };
         distances_ids(metric, &best)
+    }
+}
+
+/// Where a cell of the exact search's ring lies in a [`Table`] for a chunk in the row's first
+/// cell (the next cell's entries follow).
+struct RingCell {
+    /// The index of its axis-0 offset.
+    offset_at: usize,
+    /// The index of its id and key share.
+    id_at: usize,
+    /// Its centre along axis 0 from the chunk's cell ([`half_past`] of its offset).
+    centre0: f32,
+}
+
+/// A chunk's search of the exact ring, as [`Table::nearest`] hands it to
+/// [`Real::out_of_line`]: [`Table::ring_inserted`]'s arguments.
+struct RingSearch<'a, const D: usize, const N: usize, const K: usize> {
+    table: &'a Table<D, N>,
+    metric: Metric,
+    at: usize,
+    local0: F32x16,
+    span: (f32, f32),
+    best: [Candidate<F32x16>; K],
+    unsure: M32x16,
+}
+
+impl<const D: usize, const N: usize, const K: usize> LaneKernel for RingSearch<'_, D, N, K> {
+    type Output = [Candidate<F32x16>; K];
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        // The metric chosen here again: the caller's constant does not reach a call.
+        self.metric.chosen(
+            #[inline(always)]
+            |metric| {
+                self.table.ring_inserted(metric, self.at, (self.local0, self.span), self.best, self.unsure)
+            },
+        )
     }
 }
 
@@ -742,7 +838,7 @@ mod tests {
     #[test]
     fn records_gathered_line_by_line_are_the_records_gathered_one_by_one() {
         fn check<const D: usize, const N: usize>(radius: u32) {
-            let table = Table::<D, N>::new(radius, (5, 40));
+            let table = Table::<D, N>::new(radius, std::iter::empty(), (5, 40));
             let entries: Vec<u32> = (0..table.ids.len() as u32).collect();
             let cells = table.cell_ids.len();
             let (mut lines, mut one_by_one) = (vec![[0; N]; cells], vec![[0; N]; cells]);
@@ -761,7 +857,7 @@ mod tests {
     #[test]
     fn base_block_shares_read_as_chunks_read_them_are_each_candidates_entry() {
         fn check<const D: usize, const N: usize>(radius: u32) {
-            let mut table = Table::<D, N>::new(radius, (5, 40));
+            let mut table = Table::<D, N>::new(radius, std::iter::empty(), (5, 40));
             table.rest = (0..table.rest.len()).map(|e| e as f32).collect();
             table.gather_rest();
             for at in 0..table.cell_ids.len() {
@@ -790,7 +886,7 @@ mod tests {
         for metric in [Metric::Euclidean, Metric::SquaredEuclidean, Metric::Manhattan, Metric::Chebyshev] {
             let (mut total, trials) = (0, 3000);
             for trial in 0..trials {
-                let mut table = Table::<3, 27>::new(1, (0, 0));
+                let mut table = Table::<3, 27>::new(1, std::iter::empty(), (0, 0));
                 // Whole-cell points and samples at jitter 0 (ties), jittered ones otherwise.
                 let jitter = if trial % 4 == 0 { 0.0 } else { rng.unit() };
                 let (y, z) = if trial % 8 == 0 { (0.0, 0.5) } else { (rng.unit(), rng.unit()) };
@@ -822,7 +918,7 @@ mod tests {
             let mean = f64::from(total) / f64::from(trials);
             assert!(kept.contains(&mean), "{metric:?} keeps {mean} of 27 on average for k = {K}");
         }
-        let table = Table::<3, 27>::new(1, (0, 0));
+        let table = Table::<3, 27>::new(1, std::iter::empty(), (0, 0));
         assert_eq!(
             table.contenders::<K>(Metric::Minkowski(3.0), 0, (0.0, 1.0)),
             (1 << 27) - 1,
@@ -837,6 +933,112 @@ mod tests {
         check_contenders::<2>(2.0..14.0);
         check_contenders::<3>(3.0..17.0);
         check_contenders::<4>(4.0..20.0);
+    }
+
+    /// `Table::ring_inserted::<K>` on hashed 3D tables at jitter 1, every metric, from the base
+    /// block's best (or worse ones) in the lanes the search is unsure of (or random ones): in
+    /// those lanes, its result is every ring cell's candidate inserted in ring order.
+    fn check_ring<const K: usize>() {
+        let mut rng = crate::oracle::Rng(23 + K as u64);
+        for metric in [
+            Metric::Euclidean,
+            Metric::SquaredEuclidean,
+            Metric::Manhattan,
+            Metric::Chebyshev,
+            Metric::Minkowski(3.0),
+        ] {
+            let noise =
+                crate::Cellular::default().dims(3).k(K).jitter(1.0).metric(metric).seed(rng.bits() as u32);
+            let noise = noise.build().expect("valid settings");
+            let plan = noise.plan();
+            assert!(plan.ring_cells() > 0, "{metric:?}, k = {K}: a ring to search");
+            let lat = noise.lattice::<F32x16, 3>(U32x16::splat);
+            let (mut skipped, mut searched, mut changed) = (0, 0, 0);
+            for trial in 0..300 {
+                let cell = [rng.cell() % 1000, rng.cell() % 1000, rng.cell() % 1000, 0];
+                let x = cell[0] as u32;
+                let mut table = Table::<3, 27>::new(plan.exact_radius, plan.ring_offsets::<3>(), (x, x));
+                table.hash(plan, &lat, cell);
+                let (y, z) = (rng.unit(), rng.unit());
+                table.measure(metric, [0.0, y, z, 0.0]);
+                let lo = if trial % 2 == 0 { 0.0 } else { rng.unit() };
+                let hi = lo + (1.0 - lo) * if trial % 3 == 0 { 1.0 } else { rng.unit() };
+                let local0 = F32x16(array(|j| (lo + (hi - lo) * j as f32 / 15.0).min(hi)));
+                let record = (&table.placed[0], &table.cell_rest[0], &table.cell_ids[0]);
+                let mut best = Selection::<27, K>::streamed(|n| {
+                    Table::<3, 27>::candidate(metric, record.0[n], record.1[n], record.2[n], local0)
+                });
+                if trial % 3 == 1 {
+                    // Worse best keys than the base block's, which the ring mostly improves on:
+                    // some ring cells go in, others are skipped.
+                    let scale = 0.5 + 2.0 * rng.unit();
+                    best = array(|k| {
+                        let key = F32x16(array(|j| scale * (k + 1) as f32 * (1.0 + j as f32 / 16.0)));
+                        Candidate::new(key, U32x16::splat(u32::MAX - k as u32))
+                    });
+                }
+                // The lanes the search itself is unsure of where it has some, random ones (or all)
+                // otherwise.
+                let local = Tuple([local0, F32x16::splat(y), F32x16::splat(z)]);
+                let own = unsure::<F32x16, 3, K>(plan, metric, lat.jitter, local, &best).expect("a ring");
+                let lanes = if trial % 4 == 0 { u32::MAX } else { rng.bits() as u32 | 1 };
+                let random = F32x16(array(|j| (lanes >> j & 1) as f32)).gt(F32x16::splat(0.5));
+                let unsure = if own.any() { own } else { random };
+                let skipping = table.ring_inserted(metric, 0, (local0, (lo, hi)), best, unsure);
+                let mut all = best;
+                for o in plan.ring_offsets::<3>() {
+                    let (offset_at, id_at) = table.at(&o);
+                    let placed = placed_along(table.offsets[offset_at], half_past(o[0] as f32));
+                    let rest = table.rest[id_at];
+                    insert(
+                        &mut all,
+                        Table::<3, 27>::candidate(metric, placed, rest, table.ids[id_at], local0),
+                    );
+                }
+                for j in (0..LANES).filter(|&j| unsure.lane(j)) {
+                    for k in 0..K {
+                        let (a, b) = (&skipping[k], &all[k]);
+                        changed += usize::from(b.key.0[j].to_bits() != best[k].key.0[j].to_bits());
+                        assert_eq!(
+                            (a.key.0[j].to_bits(), a.tag.0[j]),
+                            (b.key.0[j].to_bits(), b.tag.0[j]),
+                            "{metric:?}, k = {K}: lane {j}, F{} in {lo}..{hi}",
+                            k + 1
+                        );
+                    }
+                }
+                // How many cells the search can skip (none for Minkowski): the test must see some.
+                let worst =
+                    (0..LANES).filter(|&j| unsure.lane(j)).map(|j| best[K - 1].key.0[j]).fold(0.0, f32::max);
+                let skips = if matches!(metric, Metric::Minkowski(_)) {
+                    0
+                } else {
+                    table
+                        .ring
+                        .iter()
+                        .filter(|c| {
+                            let placed = placed_along(table.offsets[c.offset_at], c.centre0);
+                            Table::<3, 27>::least_key(metric, placed, table.rest[c.id_at], (lo, hi)) > worst
+                        })
+                        .count()
+                };
+                skipped += skips;
+                searched += table.ring.len() - skips;
+            }
+            // Cells were skipped (but with Minkowski) and searched, and the ring changed results.
+            assert!(
+                (skipped > 0 || matches!(metric, Metric::Minkowski(_))) && searched > 0 && changed > 0,
+                "{metric:?}, k = {K}: {skipped} ring cells skipped, {searched} searched, {changed} results changed"
+            );
+        }
+    }
+
+    #[test]
+    fn ring_cells_skipped_change_no_lane_that_searches_the_ring() {
+        check_ring::<1>();
+        check_ring::<2>();
+        check_ring::<3>();
+        check_ring::<4>();
     }
 
     #[test]

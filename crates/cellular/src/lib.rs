@@ -78,11 +78,12 @@
 //! module's `Near`); their selection networks run streamed
 //! ([`network::Selection::streamed`]), which keeps the best candidates in registers, and they
 //! pick the metric once per row. The exact search costs 1.02x to 1.26x the `3^d` search in 2D
-//! and 1.19x (3D F2) to 1.35x (3D F1) in 3D. For F4 in 3D at full jitter nearly every chunk
-//! is unsure of some lane and searches the ring of 98 cells around the base block; a chunk
-//! skips the ring cells whose least key over its lanes exceeds the largest 4th key of its
-//! unsure lanes, and the exact 3D F4 render took 1.42x the instructions of the `3^d` one
-//! (4.05x before the skipping; callgrind, AVX2, 128^3 at 1/16 cell, session 29). Two threads gave 1.78x to 1.85x one on 2D F1,
+//! and 1.19x (3D F2) to 1.35x (3D F1) in 3D. For F3 and F4 at full jitter nearly every chunk
+//! is unsure of some lane and searches the ring around the base block (98 cells in 3D); such
+//! a chunk skips the ring cells whose least key over its lanes exceeds the largest `k`-th key
+//! of its unsure lanes, and the exact F4 render took 1.45x the instructions of the `3^d` one
+//! in 3D (4.05x before the skipping) and 2.0x in 2D (4.12x before; callgrind, AVX2, 128^3
+//! and 1024^2 at 1/16 cell, session 29). Two threads gave 1.78x to 1.85x one on 2D F1,
 //! 2D F2 and 3D F2 and 1.29x on 3D F1 (its `render_into` line: 1.70x), where noise-rs scaled
 //! 1.80x to 1.88x; on this VM such figures move by 10-30% from run to run. Without
 //! the fixed threshold, a render that allocates its output afresh can spend much of its time in

@@ -35,7 +35,7 @@
 use std::mem::MaybeUninit;
 
 use worley_shade::lanes::LANES;
-use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, M32x16, Real, Tuple, U32x16, Uint, array};
+use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, M32x16, Mask, Real, Tuple, U32x16, Uint, array};
 
 use crate::basis::{
     Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, block_width, cell_point,
@@ -207,6 +207,13 @@ where
         };
         let mut table = Table::<D, N>::new(plan.exact_radius, plan.ring_offsets::<D>(), ends);
         let mut hashed: Option<[i32; 4]> = None;
+        // The row's chunks that the exact search is unsure of (the first so many).
+        let none = Unsure {
+            chunk: 0,
+            best: [Candidate::new(F32x16::zero(), U32x16::splat(0)); K],
+            lanes: M32x16::splat(false),
+        };
+        let mut unsure = vec![none; if Self::DEFERS_RING { band.chunks.len() } else { 0 }];
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
             if hashed != Some(place.cell) {
@@ -219,15 +226,49 @@ where
             plan.metric.chosen(
                 #[inline(always)]
                 |metric| {
-                    for part in band.chunks {
+                    let mut pending = 0;
+                    for (chunk, part) in band.chunks.iter().enumerate() {
                         let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
-                        let found = table.nearest::<K>(plan, metric, &lat, (c, l), part.span);
-                        store(&found, part.start, part.len, distances, ids);
+                        let (best, lanes) = table.base_nearest::<K>(plan, metric, &lat, (c, l), part.span);
+                        let best = match lanes {
+                            Some(lanes) if !Self::DEFERS_RING => F32x16::lazy_select(
+                                lanes,
+                                #[inline(always)]
+                                || table.ring_all(metric, table.cell_at(part.cell), part.local0, best),
+                                best,
+                            ),
+                            Some(lanes) if lanes.any() => {
+                                unsure[pending] = Unsure { chunk, best, lanes };
+                                pending += 1;
+                                best
+                            }
+                            _ => best,
+                        };
+                        store(&distances_ids(metric, &best), part.start, part.len, distances, ids);
+                    }
+                    // The exact search's ring for the chunks that need it, after the row's
+                    // chunks: a call in their loop made every chunk keep its values on the
+                    // stack (no vector register survives a call; 2D F1 took 36% more
+                    // instructions so).
+                    for u in unsure[..pending].iter().filter(|_| Self::DEFERS_RING) {
+                        let part = &band.chunks[u.chunk];
+                        let best = table.settled::<K>(metric, part, u.best, u.lanes);
+                        store(&distances_ids(metric, &best), part.start, part.len, distances, ids);
                     }
                 },
             );
         }
     }
+}
+
+impl<const D: usize, const N: usize, const K: usize> TableBand<'_, D, N, K> {
+    /// Whether the chunks that the exact search is unsure of search its ring after the row's
+    /// other chunks, skipping the ring cells out of their lanes' reach ([`Table::settled`]), or
+    /// in the chunk loop, every ring cell ([`Table::ring_all`]). For F3 and F4 nearly every
+    /// 3D chunk at jitter 1 needs the ring, and skipping most of its 98 cells made 3D F4 take
+    /// a third of the instructions. F1 and F2 need it in few chunks, and the deferred search's
+    /// bookkeeping made the 2D F1 chunk loop longer (193 instructions against 184, AVX2).
+    const DEFERS_RING: bool = K >= 3;
 }
 
 /// A run of up to 16 samples of a row in one cell along axis 0, as [`row_chunks`] cuts rows.
@@ -623,14 +664,40 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let worst = worst.0.iter().fold(f32::NEG_INFINITY, |a, &b| a.max(b));
         let skips = !matches!(metric, Metric::Minkowski(_));
         for cell in &self.ring {
-            let placed = placed_along(self.offsets[at + cell.offset_at], cell.centre0);
-            let rest = if D == 1 { 0.0 } else { self.rest[at + cell.id_at] };
+            let (placed, rest, id) = self.ring_entry(at, cell);
             if skips && Self::least_key(metric, placed, rest, span) > worst {
                 continue;
             }
-            insert(&mut best, Self::candidate(metric, placed, rest, self.ids[at + cell.id_at], local0));
+            insert(&mut best, Self::candidate(metric, placed, rest, id, local0));
         }
         best
+    }
+
+    /// `best` with every cell of the exact search's ring inserted in ring order, for a chunk in
+    /// cell `at` of the row whose lanes lie at `local0` along axis 0: the per-point search's
+    /// ring ([`settle`](crate::basis::settle)) with the table's points.
+    #[inline(always)]
+    fn ring_all<const K: usize>(
+        &self,
+        metric: Metric,
+        at: usize,
+        local0: F32x16,
+        mut best: [Candidate<F32x16>; K],
+    ) -> [Candidate<F32x16>; K] {
+        for cell in &self.ring {
+            let (placed, rest, id) = self.ring_entry(at, cell);
+            insert(&mut best, Self::candidate(metric, placed, rest, id, local0));
+        }
+        best
+    }
+
+    /// Ring cell `cell`'s point along axis 0 from a chunk in cell `at` of the row
+    /// ([`placed_along`]), its key share along the other axes (0 in 1D) and its id.
+    #[inline(always)]
+    fn ring_entry(&self, at: usize, cell: &RingCell) -> (f32, f32, u32) {
+        let placed = placed_along(self.offsets[at + cell.offset_at], cell.centre0);
+        let rest = if D == 1 { 0.0 } else { self.rest[at + cell.id_at] };
+        (placed, rest, self.ids[at + cell.id_at])
     }
 
     /// Of base-block candidates `from..from + 16` of a cell, whose points along axis 0 and key
@@ -652,23 +719,28 @@ impl<const D: usize, const N: usize> Table<D, N> {
         (!least.gt(most)).bits()
     }
 
-    /// The `K` nearest of the chunk of samples at `local` in cells `cell`, all in one cell,
-    /// their lanes between `span.0` and `span.1` along axis 0: the per-point search's result,
-    /// with the table's points as the base block's candidates. `metric` is the plan's,
+    /// The index of the row's cell `cell` along axis 0, from its first.
+    #[inline(always)]
+    fn cell_at(&self, cell: u32) -> usize {
+        cell.wrapping_sub(self.first) as usize
+    }
+
+    /// The `K` nearest of the base block to the chunk of samples at `local` in cells `cell`,
+    /// all in one cell, their lanes between `span.0` and `span.1` along axis 0, with the table's
+    /// points as candidates, and the lanes whose result the exact search must settle
+    /// ([`unsure`]; `None` where it has no ring): the per-point search's result where no lane
+    /// is unsure, and [`Table::settled`] makes it so where some are. `metric` is the plan's,
     /// [chosen](Metric::chosen) by the caller once per row.
     #[inline(always)]
-    fn nearest<const K: usize>(
+    fn base_nearest<const K: usize>(
         &self,
         plan: &Plan,
         metric: Metric,
         lat: &Lattice<F32x16, D>,
         (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
         span: (f32, f32),
-    ) -> [(F32x16, U32x16); K]
-    where
-        Shape<D, K>: Home,
-    {
-        let at = cell.0[0].0[0].wrapping_sub(self.first) as usize;
+    ) -> ([Candidate<F32x16>; K], Option<M32x16>) {
+        let at = self.cell_at(cell.0[0].0[0]);
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let best: [Candidate<F32x16>; K] = if Self::PRUNES && Selection::<N, K>::STREAMS {
@@ -689,23 +761,45 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             ))
         };
-        // The exact search's ring, where a lane needs it, out of line: inlined into the chunk
-        // loop, whose every step carries the `K` best, it made LLVM's release build of the
-        // crate several times slower.
-        let best = match unsure::<F32x16, D, K>(plan, metric, lat.jitter, local, &best) {
-            None => best,
-            Some(unsure) => F32x16::lazy_select(
-                unsure,
-                #[inline(always)]
-                || {
-                    let ring = RingSearch { table: self, metric, at, local0: local.0[0], span, best, unsure };
-                    F32x16::out_of_line::<Shape<D, K>, _>(ring)
-                },
-                best,
-            ),
-        };
-        distances_ids(metric, &best)
+        let unsure = unsure::<F32x16, D, K>(plan, metric, lat.jitter, local, &best);
+        (best, unsure)
     }
+
+    /// The `K` nearest to the lanes of chunk `part` of the row, from the base block's `best`
+    /// ([`Table::base_nearest`]): in the lanes `unsure`, with the exact search's ring
+    /// ([`Table::ring_inserted`]), searched out of line. Inlined into the chunk loop, whose
+    /// every step carries the `K` best, the ring made LLVM's release build of the crate several
+    /// times slower.
+    #[inline(always)]
+    fn settled<const K: usize>(
+        &self,
+        metric: Metric,
+        part: &CellChunk,
+        best: [Candidate<F32x16>; K],
+        unsure: M32x16,
+    ) -> [Candidate<F32x16>; K]
+    where
+        Shape<D, K>: Home,
+    {
+        let at = self.cell_at(part.cell);
+        let ring = RingSearch { table: self, metric, at, local0: part.local0, span: part.span, best, unsure };
+        let wide = F32x16::out_of_line::<Shape<D, K>, _>(ring);
+        F32x16::lazy_select(
+            unsure,
+            #[inline(always)]
+            || wide,
+            best,
+        )
+    }
+}
+
+/// A chunk of a row whose result the exact search must settle: its index in the row's chunks,
+/// the base block's `K` best, and the lanes not yet sure of them.
+#[derive(Clone, Copy)]
+struct Unsure<const K: usize> {
+    chunk: usize,
+    best: [Candidate<F32x16>; K],
+    lanes: M32x16,
 }
 
 /// Where a cell of the exact search's ring lies in a [`Table`] for a chunk in the row's first
@@ -719,7 +813,7 @@ struct RingCell {
     centre0: f32,
 }
 
-/// A chunk's search of the exact ring, as [`Table::nearest`] hands it to
+/// A chunk's search of the exact ring, as [`Table::settled`] hands it to
 /// [`Real::out_of_line`]: [`Table::ring_inserted`]'s arguments.
 struct RingSearch<'a, const D: usize, const N: usize, const K: usize> {
     table: &'a Table<D, N>,

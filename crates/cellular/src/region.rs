@@ -213,7 +213,7 @@ where
             best: [Candidate::new(F32x16::zero(), U32x16::splat(0)); K],
             lanes: M32x16::splat(false),
         };
-        let mut unsure = vec![none; if Self::DEFERS_RING { band.chunks.len() } else { 0 }];
+        let mut deferred = vec![none; if Self::DEFERS_RING { band.chunks.len() } else { 0 }];
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
             if hashed != Some(place.cell) {
@@ -238,7 +238,7 @@ where
                                 best,
                             ),
                             Some(lanes) if lanes.any() => {
-                                unsure[pending] = Unsure { chunk, best, lanes };
+                                deferred[pending] = Unsure { chunk, best, lanes };
                                 pending += 1;
                                 best
                             }
@@ -250,7 +250,7 @@ where
                     // chunks: a call in their loop made every chunk keep its values on the
                     // stack (no vector register survives a call; 2D F1 took 36% more
                     // instructions so).
-                    for u in unsure[..pending].iter().filter(|_| Self::DEFERS_RING) {
+                    for u in &deferred[..pending] {
                         let part = &band.chunks[u.chunk];
                         let best = table.settled::<K>(metric, part, u.best, u.lanes);
                         store(&distances_ids(metric, &best), part.start, part.len, distances, ids);

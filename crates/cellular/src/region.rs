@@ -1111,8 +1111,8 @@ mod tests {
                         .ring
                         .iter()
                         .filter(|c| {
-                            let placed = placed_along(table.offsets[c.offset_at], c.centre0);
-                            Table::<3, 27>::least_key(metric, placed, table.rest[c.id_at], (lo, hi)) > worst
+                            let (placed, rest, _) = table.ring_entry(0, c);
+                            Table::<3, 27>::least_key(metric, placed, rest, (lo, hi)) > worst
                         })
                         .count()
                 };

@@ -13,10 +13,10 @@
 //! from row to row, are read from the table's lines in 1D and 2D, a run of consecutive entries
 //! per line of the block ([`Table::base_rest`]), and gathered into records per row in 3D (see
 //! [`Table::BY_LINE`]). In 3D a chunk visits only the candidates that can be among the `k`
-//! nearest to one of its lanes ([`Table::contenders`]). Every row of a region is cut into the
-//! same chunks, so the chunks' cells and lanes along axis 0 are found once per render
-//! ([`row_chunks`]). Tables are made in 1D to 3D with AVX2 or AVX-512, where they pay for
-//! their code.
+//! nearest to one of its lanes ([`Table::contenders`], found for all of a row's chunks before
+//! they are searched). Every row of a region is cut into the same chunks, so the chunks' cells
+//! and lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made in 1D to
+//! 3D with AVX2 or AVX-512, where they pay for their code.
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
@@ -214,6 +214,8 @@ where
             lanes: M32x16::splat(false),
         };
         let mut deferred = vec![none; if Self::DEFERS_RING { band.chunks.len() } else { 0 }];
+        // The candidates each chunk of the row visits ([`Table::contenders`]).
+        let mut among = vec![0; if Table::<D, N>::PRUNES { band.chunks.len() } else { 0 }];
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
             if hashed != Some(place.cell) {
@@ -227,9 +229,19 @@ where
                 #[inline(always)]
                 |metric| {
                     let mut pending = 0;
+                    // Every chunk's candidates chosen before any chunk is searched. Chosen in
+                    // the chunk loop, each chunk's search waited on its bound, its tests and
+                    // then its candidates' loads, and the chunks hardly overlapped: 3D F1 and F2
+                    // renders took 12% and 7% longer so (AVX2), with 3% fewer instructions.
+                    if Table::<D, N>::PRUNES {
+                        for (among, part) in among.iter_mut().zip(band.chunks) {
+                            *among = table.contenders::<K>(metric, table.cell_at(part.cell), part.span);
+                        }
+                    }
                     for (chunk, part) in band.chunks.iter().enumerate() {
                         let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
-                        let (best, lanes) = table.base_nearest::<K>(plan, metric, &lat, (c, l), part.span);
+                        let visits = if Table::<D, N>::PRUNES { among[chunk] } else { 0 };
+                        let (best, lanes) = table.base_nearest::<K>(plan, metric, &lat, (c, l), visits);
                         let best = match lanes {
                             Some(lanes) if !Self::DEFERS_RING => F32x16::lazy_select(
                                 lanes,
@@ -726,11 +738,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
     }
 
     /// The `K` nearest of the base block to the chunk of samples at `local` in cells `cell`,
-    /// all in one cell, their lanes between `span.0` and `span.1` along axis 0, with the table's
-    /// points as candidates, and the lanes whose result the exact search must settle
-    /// ([`unsure`]; `None` where it has no ring): the per-point search's result where no lane
-    /// is unsure, and [`Table::settled`] makes it so where some are. `metric` is the plan's,
-    /// [chosen](Metric::chosen) by the caller once per row.
+    /// all in one cell, with the table's points as candidates (where [`Table::PRUNES`], those
+    /// in `among`, its [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose
+    /// result the exact search must settle ([`unsure`]; `None` where it has no ring): the
+    /// per-point search's result where no lane is unsure, and [`Table::settled`] makes it so
+    /// where some are. `metric` is the plan's, [chosen](Metric::chosen) by the caller once per
+    /// row.
     #[inline(always)]
     fn base_nearest<const K: usize>(
         &self,
@@ -738,14 +751,14 @@ impl<const D: usize, const N: usize> Table<D, N> {
         metric: Metric,
         lat: &Lattice<F32x16, D>,
         (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
-        span: (f32, f32),
+        among: u32,
     ) -> ([Candidate<F32x16>; K], Option<M32x16>) {
         let at = self.cell_at(cell.0[0].0[0]);
         let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let best: [Candidate<F32x16>; K] = if Self::PRUNES && Selection::<N, K>::STREAMS {
             Selection::<N, K>::streamed_among(
-                self.contenders::<K>(metric, at, span),
+                among,
                 #[inline(always)]
                 |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             )

@@ -57,27 +57,29 @@
 //! with the per-point path's bits; the per-point column is the same render at twice the
 //! spacing, where every sample hashes its own cells as a shader does. Measured on a 2-core AMD
 //! EPYC (Zen 3) VM with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as the bench's
-//! docs describe, so that runs repeat), ns per sample (lower is better), every column from one
-//! run (session 30). Machines differ between sessions: compare the columns, not these figures
-//! with older ones.
+//! docs describe, so that runs repeat), ns per sample (lower is better); the 2D rows from one
+//! run (session 30), the 3D rows from one run of the 3D groups (session 31, after each row's
+//! chunks came to choose their candidates before any was searched), each row's figures side by
+//! side. Machines differ between sessions: compare the columns, not these figures with older
+//! ones.
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
 //! | 2D F1, 1024^2 | 1.41 | 1.79 | 7.50 | 1.05 (a) | 4.34 | 69.8 | 40.4 |
 //! | 2D F2, 1024^2 | 3.35 | 3.90 | 8.17 | 1.69 | 5.63 | - | 42.9 |
-//! | 3D F1, 128^3 | 4.20 | 6.10 | 24.7 | 2.22 | 16.3 | 132 | 116 |
-//! | 3D F2, 128^3 | 6.51 | 8.75 | 31.3 | 3.52 | 17.7 | - | 118 |
+//! | 3D F1, 128^3 | 3.72 | 5.70 | 24.7 | 1.96 | 16.7 | 138 | 132 |
+//! | 3D F2, 128^3 | 6.04 | 8.45 | 32.1 | 3.16 | 18.4 | - | 118 |
 //!
 //! Each line's whole measurement runs inside its rayon pool, as a render loop on a pool's
 //! thread would (entering a pool from outside wakes its thread once per call: 0.1 to 0.3 ms
 //! when measured in session 21). (a): an outlier; two re-runs of the 2D F1 one-thread and
 //! two-thread lines minutes later gave 0.68 and 0.66 ns with two threads, 1.83x and 1.92x
 //! their one-thread lines. As ratios, one thread against one thread: 2D F1 at 3.1x the speed
-//! of simdnoise, 49x that of noise-rs and 29x that of fastnoise-lite; 3D F1 at 3.9x
-//! simdnoise, 32x noise-rs and 28x fastnoise-lite; 2D F2 at 1.68x simdnoise; 3D F2 at 2.7x
-//! simdnoise and 18x fastnoise-lite. (simdnoise keeps its points on circles, needs no exact
+//! of simdnoise, 49x that of noise-rs and 29x that of fastnoise-lite; 3D F1 at 4.5x
+//! simdnoise, 37x noise-rs and 35x fastnoise-lite; 2D F2 at 1.68x simdnoise; 3D F2 at 3.0x
+//! simdnoise and 19x fastnoise-lite. (simdnoise keeps its points on circles, needs no exact
 //! search and returns squared distances and no ids.) The tables make rendering 2.4x (2D F2)
-//! to 5.9x (3D F1) as fast as the per-point path, whose cells share the affine part of their
+//! to 6.6x (3D F1) as fast as the per-point path, whose cells share the affine part of their
 //! hashes (the `hash` module's `Near`); their selection networks run streamed
 //! ([`network::Selection::streamed`]), which keeps the best candidates in registers, and they
 //! pick the metric once per row. The per-point path runs at 0.57x (3D F2) to 0.69x (2D F2)
@@ -85,15 +87,16 @@
 //! goals this crate was built to are stated for an AVX-512 machine; there (session 22, older
 //! code, another VM) the per-point path ran at 0.68x to 0.82x simdnoise's speed, 5.35 ns a 2D
 //! F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns. The exact search
-//! costs 1.16x (2D F2) to 1.45x (3D F1) the `3^d` search. For F3 and F4 at full jitter nearly
+//! costs 1.16x (2D F2) to 1.53x (3D F1) the `3^d` search (1.45x on 3D F1 before the `3^d`
+//! render's gain of session 31). For F3 and F4 at full jitter nearly
 //! every chunk is unsure of some lane and searches the ring around the base block (98 cells
 //! in 3D); such a chunk skips the ring cells whose least key over its lanes exceeds the
 //! largest `k`-th key of its unsure lanes, and the exact F4 render took 1.45x the
 //! instructions of the `3^d` one in 3D (4.05x before the skipping) and 2.0x in 2D (4.12x
 //! before; callgrind, AVX2, 128^3 and 1024^2 at 1/16 cell, session 29). Two threads gave
-//! 1.85x to 1.98x one on 2D F2, 3D F1 and 3D F2 (and 1.34x on 2D F1, the outlier above); the
-//! `render_into` lines 1.89x to 1.96x on all four; the exact lines 1.93x to 2.04x, but 1.70x
-//! on 3D F1; noise-rs 1.98x to 2.01x. On this VM such figures move by 10-60% from run to
+//! 1.90x to 1.98x one on 2D F2, 3D F1 and 3D F2 (and 1.34x on 2D F1, the outlier above); the
+//! `render_into` lines 1.89x to 1.90x on all four; the exact lines 1.87x (3D F1) and 1.95x
+//! (3D F2), and 1.93x to 2.04x in 2D; noise-rs 1.97x on 3D F1 and about 2x on 2D F1. On this VM such figures move by 10-60% from run to
 //! run. Without the fixed threshold, a render that allocates its output afresh can spend
 //! much of its time in page faults, depending on the allocator's state;
 //! `Noise::render_into` reuses a `Field`'s buffers, as an animation would, and runs at the

@@ -87,20 +87,21 @@
 //! goals this crate was built to are stated for an AVX-512 machine; there (session 22, older
 //! code, another VM) the per-point path ran at 0.68x to 0.82x simdnoise's speed, 5.35 ns a 2D
 //! F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns. The exact search
-//! costs 1.16x (2D F2) to 1.53x (3D F1) the `3^d` search (1.45x on 3D F1 before the `3^d`
-//! render's gain of session 31). For F3 and F4 at full jitter nearly
-//! every chunk is unsure of some lane and searches the ring around the base block (98 cells
-//! in 3D); such a chunk skips the ring cells whose least key over its lanes exceeds the
-//! largest `k`-th key of its unsure lanes, and the exact F4 render took 1.45x the
-//! instructions of the `3^d` one in 3D (4.05x before the skipping) and 2.0x in 2D (4.12x
-//! before; callgrind, AVX2, 128^3 and 1024^2 at 1/16 cell, session 29). Two threads gave
-//! 1.90x to 1.98x one on 2D F2, 3D F1 and 3D F2 (and 1.34x on 2D F1, the outlier above); the
-//! `render_into` lines 1.89x to 1.90x on all four; the exact lines 1.87x (3D F1) and 1.95x
-//! (3D F2), and 1.93x to 2.04x in 2D; noise-rs 1.97x on 3D F1 and about 2x on 2D F1. On this VM such figures move by 10-60% from run to
-//! run. Without the fixed threshold, a render that allocates its output afresh can spend
-//! much of its time in page faults, depending on the allocator's state;
-//! `Noise::render_into` reuses a `Field`'s buffers, as an animation would, and runs at the
-//! speeds above, or faster, with or without the fixed threshold.
+//! costs 1.16x (2D F2) to 1.53x (3D F1) the `3^d` search (1.45x on 3D F1 before session
+//! 31's change, which sped the `3^d` render up by 11% and the exact one by 7%). For F3 and F4
+//! at full jitter nearly every chunk is unsure of some lane and searches the ring around the
+//! base block (98 cells in 3D); such a chunk skips the ring cells whose least key over its
+//! lanes exceeds the largest `k`-th key of its unsure lanes, and the exact F4 render took
+//! 1.45x the instructions of the `3^d` one in 3D (4.05x before the skipping) and 2.0x in 2D
+//! (4.12x before; callgrind, AVX2, 128^3 and 1024^2 at 1/16 cell, session 29). Two threads
+//! gave 1.90x to 1.98x one on 2D F2, 3D F1 and 3D F2 (and 1.34x on 2D F1, the outlier above);
+//! the `render_into` lines 1.89x to 1.90x on all four; the exact lines 1.87x (3D F1) and
+//! 1.95x (3D F2), and 2.02x to 2.04x in 2D; noise-rs 1.96x on 3D F1 and 1.98x on 2D F1. On
+//! this VM such figures move by 10-60% from run to run. Without the fixed threshold, a render
+//! that allocates its output afresh can spend much of its time in page faults, depending on
+//! the allocator's state; `Noise::render_into` reuses a `Field`'s buffers, as an animation
+//! would, and runs at about the speeds above (within this VM's noise of them) with or without
+//! the fixed threshold.
 //!
 //! ## Features
 //!

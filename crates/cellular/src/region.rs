@@ -232,7 +232,7 @@ where
                     // Every chunk's candidates chosen before any chunk is searched. Chosen in
                     // the chunk loop, each chunk's search waited on its bound, its tests and
                     // then its candidates' loads, and the chunks hardly overlapped: 3D F1 and F2
-                    // renders took 12% and 7% longer so (AVX2), with 3% fewer instructions.
+                    // renders took 12% and 7% longer so (AVX2), with 4% fewer instructions.
                     if Table::<D, N>::PRUNES {
                         for (among, part) in among.iter_mut().zip(band.chunks) {
                             *among = table.contenders::<K>(metric, table.cell_at(part.cell), part.span);

@@ -222,7 +222,7 @@ where
                 table.hash(plan, &lat, place.cell);
                 hashed = Some(place.cell);
             }
-            table.measure(plan.metric, place.local);
+            table.measure(plan.metric, place.local, Self::DEFERS_RING);
             // The metric chosen once per row: each chunk's candidates, exactness test and
             // distances then take their constants from outside the loop.
             plan.metric.chosen(
@@ -278,8 +278,13 @@ impl<const D: usize, const N: usize, const K: usize> TableBand<'_, D, N, K> {
     /// other chunks, skipping the ring cells out of their lanes' reach ([`Table::settled`]), or
     /// in the chunk loop, every ring cell ([`Table::ring_all`]). For F3 and F4 nearly every
     /// 3D chunk at jitter 1 needs the ring, and skipping most of its 98 cells made 3D F4 take
-    /// a third of the instructions. F1 and F2 need it in few chunks, and the deferred search's
-    /// bookkeeping made the 2D F1 chunk loop longer (193 instructions against 184, AVX2).
+    /// a third of the instructions. F1 and F2 need it in few chunks (about one in 600 in 3D F1
+    /// at jitter 1), and the deferred search's bookkeeping made the 2D F1 chunk loop longer
+    /// (193 instructions against 184, AVX2). Rows that defer measure the key shares of the
+    /// table's ring lines too ([`Table::measure`]); the others compute a ring cell's share
+    /// where they insert it ([`Table::ring_rest`]): in 3D, measuring the ring's 16 lines
+    /// (beside the base block's 9) for every row took a sixth of an exact F1 render's
+    /// instructions.
     const DEFERS_RING: bool = K >= 3;
 }
 
@@ -385,8 +390,16 @@ struct Table<const D: usize, const N: usize> {
     /// Entries per line (a multiple of 16).
     width: usize,
     /// The other axes' offsets of each line (axis 0's entry is `-radius`), computed once: the
-    /// divisions that find them took a tenth of an exact 3D render when redone per row.
+    /// divisions that find them took a tenth of an exact 3D render when redone per row. The
+    /// lines within the base block along the other axes come first: every row needs their key
+    /// shares, and only the exact search's ring reads the others'.
     line_offsets: Vec<[i32; D]>,
+    /// How many lines lie within the base block along the other axes.
+    base_lines: usize,
+    /// Each line's index, for lines numbered by their offsets (axis 1 fastest, from `-radius`).
+    line_at: Vec<usize>,
+    /// The local offsets of the row being rendered ([`Table::measure`]).
+    local: [f32; 4],
     /// Jittered offsets: line `m`, axis `a`, entry `e` at `(m * D + a) * width + e`.
     offsets: Vec<f32>,
     /// Cell ids: line `m`, entry `e` at `m * width + e`.
@@ -400,7 +413,7 @@ struct Table<const D: usize, const N: usize> {
     id_at: [usize; N],
     /// The exact search's ring, in its order: where each cell's entries lie for a chunk in the
     /// row's first cell (empty where the search has no ring).
-    ring: Vec<RingCell>,
+    ring: Vec<RingCell<D>>,
     /// Per cell of the row (from its first), the base block's candidates in block order: where
     /// each feature point lies along axis 0 from the cell ([`placed_along`]). A record per cell,
     /// so that a chunk finds its candidates with one bounds check, not one per candidate.
@@ -445,7 +458,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
             radius,
             first,
             width,
-            line_offsets: (0..lines).map(|m| block_offset::<D>(m * span, radius)).collect(),
+            line_offsets: Vec::new(),
+            base_lines: 0,
+            line_at: vec![0; lines],
+            local: [0.0; 4],
             offsets: vec![0.0; lines * D * width],
             ids: vec![0; lines * width],
             rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
@@ -456,13 +472,23 @@ impl<const D: usize, const N: usize> Table<D, N> {
             cell_ids: vec![[0; N]; cells],
             cell_rest: vec![[0.0; N]; if Self::BY_LINE { 0 } else { cells }],
         };
+        let base = block_radius(D, N);
+        let beyond = |o: &[i32; D]| o[1..].iter().any(|c| c.abs() > base);
+        let mut numbered: Vec<(usize, [i32; D])> =
+            (0..lines).map(|m| (m, block_offset::<D>(m * span, radius))).collect();
+        numbered.sort_by_key(|(_, o)| beyond(o));
+        for (line, &(m, o)) in numbered.iter().enumerate() {
+            table.line_at[m] = line;
+            table.line_offsets.push(o);
+            table.base_lines += usize::from(!beyond(&o));
+        }
         for (n, o) in offsets.iter().enumerate() {
             (table.offset_at[n], table.id_at[n]) = table.at(o);
         }
         table.ring = ring
             .map(|o| {
                 let (offset_at, id_at) = table.at(&o);
-                RingCell { offset_at, id_at, centre0: half_past(o[0] as f32) }
+                RingCell { offset_at, id_at, centre: o.map(|c| half_past(c as f32)) }
             })
             .collect();
         table
@@ -472,7 +498,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// axis-0 offset, and of its id and key share.
     fn at(&self, o: &[i32; D]) -> (usize, usize) {
         let w = 2 * self.radius as usize + 1;
-        let line = (1..D).rev().fold(0, |acc, a| acc * w + (o[a] + self.radius) as usize);
+        let line = self.line_at[(1..D).rev().fold(0, |acc, a| acc * w + (o[a] + self.radius) as usize)];
         let x = (o[0] + self.radius) as usize;
         (line * D * self.width + x, line * self.width + x)
     }
@@ -506,15 +532,18 @@ impl<const D: usize, const N: usize> Table<D, N> {
         gather_lines::<_, D, N>(&mut self.cell_ids, &self.ids, &self.id_at);
     }
 
-    /// Computes every entry's key share along the other axes for the row at `local` there:
+    /// Computes the entries' key shares along the other axes for the row at `local` there, in
+    /// the base block's lines and, with `ring`, in the others too ([`Table::line_offsets`]):
     /// the same deltas, by the same operations, as the per-point search's.
     #[inline(always)]
-    fn measure(&mut self, metric: Metric, local: [f32; 4]) {
+    fn measure(&mut self, metric: Metric, local: [f32; 4], ring: bool) {
+        self.local = local;
         if D == 1 {
             return;
         }
         let width = self.width;
-        for (m, o) in self.line_offsets.iter().enumerate() {
+        let lines = if ring { self.line_offsets.len() } else { self.base_lines };
+        for (m, o) in self.line_offsets[..lines].iter().enumerate() {
             for e in (0..width).step_by(LANES) {
                 let d: Tuple<F32x16, D> = Tuple::from_fn(
                     #[inline(always)]
@@ -687,7 +716,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
 
     /// `best` with every cell of the exact search's ring inserted in ring order, for a chunk in
     /// cell `at` of the row whose lanes lie at `local0` along axis 0: the per-point search's
-    /// ring ([`settle`](crate::basis::settle)) with the table's points.
+    /// ring ([`settle`](crate::basis::settle)) with the table's points, each cell's key share
+    /// along the other axes computed here ([`Table::ring_rest`]), not read from the table.
     #[inline(always)]
     fn ring_all<const K: usize>(
         &self,
@@ -697,17 +727,39 @@ impl<const D: usize, const N: usize> Table<D, N> {
         mut best: [Candidate<F32x16>; K],
     ) -> [Candidate<F32x16>; K] {
         for cell in &self.ring {
-            let (placed, rest, id) = self.ring_entry(at, cell);
+            let (placed, _, id) = self.ring_entry(at, cell);
+            let rest = self.ring_rest(metric, at, cell);
             insert(&mut best, Self::candidate(metric, placed, rest, id, local0));
         }
         best
     }
 
+    /// Ring cell `cell`'s key share along the other axes for a chunk in cell `at` of the row
+    /// being rendered (0 in 1D), computed from its jittered offsets as [`Table::measure`]
+    /// computes it, with the same bits, where rows do not measure the ring's lines.
+    #[inline(always)]
+    fn ring_rest(&self, metric: Metric, at: usize, cell: &RingCell<D>) -> f32 {
+        if D == 1 {
+            return 0.0;
+        }
+        let d: Tuple<f32, D> = Tuple::from_fn(
+            #[inline(always)]
+            |a| {
+                if a == 0 {
+                    return 0.0;
+                }
+                let jittered = self.offsets[at + cell.offset_at + a * self.width];
+                delta_along(jittered, cell.centre[a], self.local[a])
+            },
+        );
+        metric.rest_key(d)
+    }
+
     /// Ring cell `cell`'s point along axis 0 from a chunk in cell `at` of the row
     /// ([`placed_along`]), its key share along the other axes (0 in 1D) and its id.
     #[inline(always)]
-    fn ring_entry(&self, at: usize, cell: &RingCell) -> (f32, f32, u32) {
-        let placed = placed_along(self.offsets[at + cell.offset_at], cell.centre0);
+    fn ring_entry(&self, at: usize, cell: &RingCell<D>) -> (f32, f32, u32) {
+        let placed = placed_along(self.offsets[at + cell.offset_at], cell.centre[0]);
         let rest = if D == 1 { 0.0 } else { self.rest[at + cell.id_at] };
         (placed, rest, self.ids[at + cell.id_at])
     }
@@ -817,13 +869,13 @@ struct Unsure<const K: usize> {
 
 /// Where a cell of the exact search's ring lies in a [`Table`] for a chunk in the row's first
 /// cell (the next cell's entries follow).
-struct RingCell {
-    /// The index of its axis-0 offset.
+struct RingCell<const D: usize> {
+    /// The index of its axis-0 offset (its other axes' follow, `width` entries apart).
     offset_at: usize,
     /// The index of its id and key share.
     id_at: usize,
-    /// Its centre along axis 0 from the chunk's cell ([`half_past`] of its offset).
-    centre0: f32,
+    /// Its centre along each axis from the chunk's cell ([`half_past`] of its offset).
+    centre: [f32; D],
 }
 
 /// A chunk's search of the exact ring, as [`Table::settled`] hands it to
@@ -1042,9 +1094,10 @@ mod tests {
         check_contenders::<4>(4.0..20.0);
     }
 
-    /// `Table::ring_inserted::<K>` on hashed 3D tables at jitter 1, every metric, from the base
-    /// block's best (or worse ones) in the lanes the search is unsure of (or random ones): in
-    /// those lanes, its result is every ring cell's candidate inserted in ring order.
+    /// `Table::ring_inserted::<K>` and `Table::ring_all::<K>` on hashed 3D tables at jitter 1,
+    /// every metric, from the base block's best (or worse ones) in the lanes the search is
+    /// unsure of (or random ones): in those lanes, their results are every ring cell's
+    /// candidate inserted in ring order, with the key shares the table measured.
     fn check_ring<const K: usize>() {
         let mut rng = crate::oracle::Rng(23 + K as u64);
         for metric in [
@@ -1067,7 +1120,7 @@ mod tests {
                 let mut table = Table::<3, 27>::new(plan.exact_radius, plan.ring_offsets::<3>(), (x, x));
                 table.hash(plan, &lat, cell);
                 let (y, z) = (rng.unit(), rng.unit());
-                table.measure(metric, [0.0, y, z, 0.0]);
+                table.measure(metric, [0.0, y, z, 0.0], true);
                 let lo = if trial % 2 == 0 { 0.0 } else { rng.unit() };
                 let hi = lo + (1.0 - lo) * if trial % 3 == 0 { 1.0 } else { rng.unit() };
                 let local0 = F32x16(array(|j| (lo + (hi - lo) * j as f32 / 15.0).min(hi)));
@@ -1092,6 +1145,7 @@ mod tests {
                 let random = F32x16(array(|j| (lanes >> j & 1) as f32)).gt(F32x16::splat(0.5));
                 let unsure = if own.any() { own } else { random };
                 let skipping = table.ring_inserted(metric, 0, (local0, (lo, hi)), best, unsure);
+                let inline = table.ring_all(metric, 0, local0, best);
                 let mut all = best;
                 for o in plan.ring_offsets::<3>() {
                     let (offset_at, id_at) = table.at(&o);
@@ -1104,14 +1158,16 @@ mod tests {
                 }
                 for j in (0..LANES).filter(|&j| unsure.lane(j)) {
                     for k in 0..K {
-                        let (a, b) = (&skipping[k], &all[k]);
+                        let b = &all[k];
                         changed += usize::from(b.key.0[j].to_bits() != best[k].key.0[j].to_bits());
-                        assert_eq!(
-                            (a.key.0[j].to_bits(), a.tag.0[j]),
-                            (b.key.0[j].to_bits(), b.tag.0[j]),
-                            "{metric:?}, k = {K}: lane {j}, F{} in {lo}..{hi}",
-                            k + 1
-                        );
+                        for (a, search) in [(&skipping[k], "skipping"), (&inline[k], "inline")] {
+                            assert_eq!(
+                                (a.key.0[j].to_bits(), a.tag.0[j]),
+                                (b.key.0[j].to_bits(), b.tag.0[j]),
+                                "{metric:?}, k = {K}, {search}: lane {j}, F{} in {lo}..{hi}",
+                                k + 1
+                            );
+                        }
                     }
                 }
                 // How many cells the search can skip (none for Minkowski): the test must see some.
@@ -1146,6 +1202,32 @@ mod tests {
         check_ring::<2>();
         check_ring::<3>();
         check_ring::<4>();
+    }
+
+    #[test]
+    fn exact_3d_renders_settle_unsure_chunks_with_the_per_point_bits() {
+        // 3D F1 and F2 at jitter 1, whose rows compute the ring cells' key shares only where a
+        // chunk searches the ring (`Table::ring_all`): a sample whose F_k exceeds the bound on
+        // every point outside the base block (at jitter 1, 1 + its least distance to a face of
+        // its cell) was unsure after the base block, and its chunk searched the ring.
+        for k in 1..=2 {
+            let noise = crate::Cellular::default().dims(3).k(k).jitter(1.0).seed(11).build().expect("valid");
+            let region =
+                crate::Region { origin: vec![3.3, -7.1, 2.05], size: vec![64, 32, 32], spacing: 1.0 / 16.0 };
+            let field = noise.render(&region).expect("a region");
+            let mut unsure = 0;
+            for (i, found) in field.distances.chunks(k).enumerate() {
+                let index = [i % 64, i / 64 % 32, i / (64 * 32)].map(|x| x as u32);
+                let (cell, local) = noise.region_point(&region, &index).expect("in the region");
+                let sample = noise.sample_split(&cell, &local);
+                let bits = |d: &[f32]| d.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(found), bits(&sample.distances), "k = {k}, sample {index:?}");
+                assert_eq!(&field.ids[i * k..i * k + k], &sample.ids[..], "k = {k}, sample {index:?}");
+                let face = local.iter().map(|&l| l.min(1.0 - l)).fold(f32::INFINITY, f32::min);
+                unsure += usize::from(found[k - 1] > 1.0 + face);
+            }
+            assert!(unsure > 0, "k = {k}: no sample needed the ring");
+        }
     }
 
     #[test]

@@ -86,9 +86,12 @@
 //! simdnoise's speed here, where each 16-lane value takes two 8-lane registers. The speed
 //! goals this crate was built to are stated for an AVX-512 machine; there (session 22, older
 //! code, another VM) the per-point path ran at 0.68x to 0.82x simdnoise's speed, 5.35 ns a 2D
-//! F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns. The exact search
-//! costs 1.16x (2D F2) to 1.53x (3D F1) the `3^d` search (1.45x on 3D F1 before session
-//! 31's change, which sped the `3^d` render up by 11% and the exact one by 7%). For F3 and F4
+//! F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns. In the table's
+//! runs the exact search costs 1.16x (2D F2) to 1.53x (3D F1) the `3^d` search. Since
+//! session 32 a row measures the key shares of the table's lines beyond the base block only
+//! where its chunks defer their ring search (F3 and F4); in two runs of the 3D groups after
+//! that change, the exact 3D F1 render took 1.18x and 1.28x the `3^d` one (4.90 and 4.80 ns a
+//! sample) and the exact 3D F2 render 1.29x and 1.33x (8.74 and 8.20 ns). For F3 and F4
 //! at full jitter nearly every chunk is unsure of some lane and searches the ring around the
 //! base block (98 cells in 3D); such a chunk skips the ring cells whose least key over its
 //! lanes exceeds the largest `k`-th key of its unsure lanes, and the exact F4 render took

@@ -545,19 +545,18 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let lines = if ring { self.line_offsets.len() } else { self.base_lines };
         for (m, o) in self.line_offsets[..lines].iter().enumerate() {
             for e in (0..width).step_by(LANES) {
-                let d: Tuple<F32x16, D> = Tuple::from_fn(
+                let share = rest_share::<F32x16, D>(
+                    metric,
+                    local,
                     #[inline(always)]
                     |a| {
-                        if a == 0 {
-                            return F32x16::splat(0.0);
-                        }
                         let at = (m * D + a) * width + e;
                         let jittered =
                             F32x16(self.offsets[at..at + LANES].try_into().expect("a lane's worth"));
-                        delta_along(jittered, half_past(F32x16::splat(o[a] as f32)), F32x16::splat(local[a]))
+                        (jittered, half_past(F32x16::splat(o[a] as f32)))
                     },
                 );
-                self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&metric.rest_key(d).0);
+                self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&share.0);
             }
         }
         self.gather_rest();
@@ -742,17 +741,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
         if D == 1 {
             return 0.0;
         }
-        let d: Tuple<f32, D> = Tuple::from_fn(
+        rest_share::<f32, D>(
+            metric,
+            self.local,
             #[inline(always)]
-            |a| {
-                if a == 0 {
-                    return 0.0;
-                }
-                let jittered = self.offsets[at + cell.offset_at + a * self.width];
-                delta_along(jittered, cell.centre[a], self.local[a])
-            },
-        );
-        metric.rest_key(d)
+            |a| (self.offsets[at + cell.offset_at + a * self.width], cell.centre[a]),
+        )
     }
 
     /// Ring cell `cell`'s point along axis 0 from a chunk in cell `at` of the row
@@ -902,6 +896,29 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for RingSearch<'
             },
         )
     }
+}
+
+/// The key share along the other axes ([`Metric::rest_key`]) of a feature point whose jittered
+/// offset and cell centre along axis `a` are `point(a)` (asked for axes 1.. only), from a row
+/// at `local` there: the one expression by which [`Table::measure`] fills a table's lines and
+/// [`Table::ring_rest`] computes a ring cell's share, so that their bits agree (`D` at least 2).
+#[inline(always)]
+fn rest_share<R: Real, const D: usize>(
+    metric: Metric,
+    local: [f32; 4],
+    point: impl Fn(usize) -> (R, R),
+) -> R {
+    let d: Tuple<R, D> = Tuple::from_fn(
+        #[inline(always)]
+        |a| {
+            if a == 0 {
+                return R::zero();
+            }
+            let (jittered, centre) = point(a);
+            delta_along(jittered, centre, R::splat(local[a]))
+        },
+    );
+    metric.rest_key(d)
 }
 
 /// The least and the greatest size, as computed, of the delta along axis 0 ([`delta_from`])

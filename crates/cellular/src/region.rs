@@ -246,7 +246,14 @@ where
                             Some(lanes) if !Self::DEFERS_RING => F32x16::lazy_select(
                                 lanes,
                                 #[inline(always)]
-                                || table.ring_all(metric, table.cell_at(part.cell), part.local0, best),
+                                || {
+                                    table.ring_all(
+                                        metric,
+                                        (table.cell_at(part.cell), place.local),
+                                        part.local0,
+                                        best,
+                                    )
+                                },
                                 best,
                             ),
                             Some(lanes) if lanes.any() => {
@@ -398,8 +405,6 @@ struct Table<const D: usize, const N: usize> {
     base_lines: usize,
     /// Each line's index, for lines numbered by their offsets (axis 1 fastest, from `-radius`).
     line_at: Vec<usize>,
-    /// The local offsets of the row being rendered ([`Table::measure`]).
-    local: [f32; 4],
     /// Jittered offsets: line `m`, axis `a`, entry `e` at `(m * D + a) * width + e`.
     offsets: Vec<f32>,
     /// Cell ids: line `m`, entry `e` at `m * width + e`.
@@ -461,7 +466,6 @@ impl<const D: usize, const N: usize> Table<D, N> {
             line_offsets: Vec::new(),
             base_lines: 0,
             line_at: vec![0; lines],
-            local: [0.0; 4],
             offsets: vec![0.0; lines * D * width],
             ids: vec![0; lines * width],
             rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
@@ -537,7 +541,6 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// the same deltas, by the same operations, as the per-point search's.
     #[inline(always)]
     fn measure(&mut self, metric: Metric, local: [f32; 4], ring: bool) {
-        self.local = local;
         if D == 1 {
             return;
         }
@@ -704,7 +707,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
         let worst = worst.0.iter().fold(f32::NEG_INFINITY, |a, &b| a.max(b));
         let skips = !matches!(metric, Metric::Minkowski(_));
         for cell in &self.ring {
-            let (placed, rest, id) = self.ring_entry(at, cell);
+            let (placed, id) = self.ring_point(at, cell);
+            let rest = self.measured_rest(at, cell);
             if skips && Self::least_key(metric, placed, rest, span) > worst {
                 continue;
             }
@@ -714,48 +718,55 @@ impl<const D: usize, const N: usize> Table<D, N> {
     }
 
     /// `best` with every cell of the exact search's ring inserted in ring order, for a chunk in
-    /// cell `at` of the row whose lanes lie at `local0` along axis 0: the per-point search's
-    /// ring ([`settle`](crate::basis::settle)) with the table's points, each cell's key share
-    /// along the other axes computed here ([`Table::ring_rest`]), not read from the table.
+    /// cell `at` of the row at `local` along the other axes, whose lanes lie at `local0` along
+    /// axis 0: the per-point search's ring ([`settle`](crate::basis::settle)) with the table's
+    /// points, each cell's key share along the other axes computed here
+    /// ([`Table::ring_rest`]), not read from the table.
     #[inline(always)]
     fn ring_all<const K: usize>(
         &self,
         metric: Metric,
-        at: usize,
+        (at, local): (usize, [f32; 4]),
         local0: F32x16,
         mut best: [Candidate<F32x16>; K],
     ) -> [Candidate<F32x16>; K] {
         for cell in &self.ring {
-            let (placed, _, id) = self.ring_entry(at, cell);
-            let rest = self.ring_rest(metric, at, cell);
+            let (placed, id) = self.ring_point(at, cell);
+            let rest = self.ring_rest(metric, (at, local), cell);
             insert(&mut best, Self::candidate(metric, placed, rest, id, local0));
         }
         best
     }
 
-    /// Ring cell `cell`'s key share along the other axes for a chunk in cell `at` of the row
-    /// being rendered (0 in 1D), computed from its jittered offsets as [`Table::measure`]
+    /// Ring cell `cell`'s key share along the other axes for a chunk in cell `at` of the row at
+    /// `local` there (0 in 1D), computed from its jittered offsets as [`Table::measure`]
     /// computes it, with the same bits, where rows do not measure the ring's lines.
     #[inline(always)]
-    fn ring_rest(&self, metric: Metric, at: usize, cell: &RingCell<D>) -> f32 {
+    fn ring_rest(&self, metric: Metric, (at, local): (usize, [f32; 4]), cell: &RingCell<D>) -> f32 {
         if D == 1 {
             return 0.0;
         }
         rest_share::<f32, D>(
             metric,
-            self.local,
+            local,
             #[inline(always)]
             |a| (self.offsets[at + cell.offset_at + a * self.width], cell.centre[a]),
         )
     }
 
     /// Ring cell `cell`'s point along axis 0 from a chunk in cell `at` of the row
-    /// ([`placed_along`]), its key share along the other axes (0 in 1D) and its id.
+    /// ([`placed_along`]) and its id.
     #[inline(always)]
-    fn ring_entry(&self, at: usize, cell: &RingCell<D>) -> (f32, f32, u32) {
+    fn ring_point(&self, at: usize, cell: &RingCell<D>) -> (f32, u32) {
         let placed = placed_along(self.offsets[at + cell.offset_at], cell.centre[0]);
-        let rest = if D == 1 { 0.0 } else { self.rest[at + cell.id_at] };
-        (placed, rest, self.ids[at + cell.id_at])
+        (placed, self.ids[at + cell.id_at])
+    }
+
+    /// Ring cell `cell`'s key share along the other axes for a chunk in cell `at` of the row
+    /// (0 in 1D), as [`Table::measure`] measured it where it measured the ring's lines.
+    #[inline(always)]
+    fn measured_rest(&self, at: usize, cell: &RingCell<D>) -> f32 {
+        if D == 1 { 0.0 } else { self.rest[at + cell.id_at] }
     }
 
     /// Of base-block candidates `from..from + 16` of a cell, whose points along axis 0 and key
@@ -1162,7 +1173,7 @@ mod tests {
                 let random = F32x16(array(|j| (lanes >> j & 1) as f32)).gt(F32x16::splat(0.5));
                 let unsure = if own.any() { own } else { random };
                 let skipping = table.ring_inserted(metric, 0, (local0, (lo, hi)), best, unsure);
-                let inline = table.ring_all(metric, 0, local0, best);
+                let inline = table.ring_all(metric, (0, [0.0, y, z, 0.0]), local0, best);
                 let mut all = best;
                 for o in plan.ring_offsets::<3>() {
                     let (offset_at, id_at) = table.at(&o);
@@ -1197,7 +1208,8 @@ mod tests {
                         .ring
                         .iter()
                         .filter(|c| {
-                            let (placed, rest, _) = table.ring_entry(0, c);
+                            let (placed, _) = table.ring_point(0, c);
+                            let rest = table.measured_rest(0, c);
                             Table::<3, 27>::least_key(metric, placed, rest, (lo, hi)) > worst
                         })
                         .count()

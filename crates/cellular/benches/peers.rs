@@ -14,9 +14,9 @@
 //! - `worley_exact_1_thread`, `worley_exact_all_cores`: the same with [`Search::Exact`];
 //! - `worley_into_1_thread`, `worley_into_all_cores`: the `3^d` render through
 //!   [`Noise::render_into`], into the same buffers every time (how an animation renders);
-//! - `worley_per_point_1_thread`: the `3^d` render of as many samples at twice the spacing,
-//!   where the renderer's per-cell tables do not apply and every sample hashes its own cells
-//!   (the per-point path, what a shader does);
+//! - `worley_per_point_1_thread`: the `3^d` render of as many samples at eight times the
+//!   spacing (two a cell), where the renderer's per-cell tables do not apply and every sample
+//!   hashes its own cells (the per-point path, what a shader does);
 //! - `simdnoise`: one `generate()` call for the whole block (it has no threads of its own);
 //! - `noise_rs`, `fastnoise_lite`: one call per sample, on one thread;
 //! - `noise_rs_all_cores`, `fastnoise_lite_all_cores`: the same, rows split with rayon, on the
@@ -230,9 +230,10 @@ fn bench_ours(g: &mut BenchmarkGroup<'_, WallTime>, pools: Pools<'_>, w: Workloa
     g.bench_function("worley_into_all_cores", |b| {
         on(pools.all, b, || cell.render_into(black_box(&region), &mut field).expect("render"))
     });
-    // The same number of samples twice as far apart: above 1/16 cell the renderer takes the
-    // per-point path (every sample hashes its own cells, as a shader does).
-    let sparse = Region { spacing: 2.0 * SPACING, ..region };
+    // The same number of samples eight times as far apart, two a cell: too few for the
+    // renderer's tables, so it takes the per-point path (every sample hashes its own cells, as
+    // a shader does).
+    let sparse = Region { spacing: 8.0 * SPACING, ..region };
     let cell = ours(w, Search::Paper);
     g.bench_function("worley_per_point_1_thread", |b| {
         on(pools.one, b, || black_box(cell.render(black_box(&sparse)).expect("render")))

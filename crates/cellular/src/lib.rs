@@ -55,13 +55,14 @@
 //! bands; rows in the same cells share a table of each cell's feature point, hashed once, and
 //! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
 //! with the per-point path's bits; the per-point column is the same render at twice the
-//! spacing, where every sample hashes its own cells as a shader does. Measured on a 2-core AMD
-//! EPYC (Zen 3) VM with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as the bench's
-//! docs describe, so that runs repeat), ns per sample (lower is better); the 2D rows from one
-//! run (session 30), the 3D rows from one run of the 3D groups (session 31, after each row's
-//! chunks came to choose their candidates before any was searched), each row's figures side by
-//! side. Machines differ between sessions: compare the columns, not these figures with older
-//! ones.
+//! spacing (in these runs; at eight times since session 34, when tables came to serve cells of
+//! fewer samples), where every sample hashes its own cells as a shader does. Measured on a
+//! 2-core AMD EPYC (Zen 3) VM with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as
+//! the bench's docs describe, so that runs repeat), ns per sample (lower is better); the 2D
+//! rows from one run (session 30), the 3D rows from one run of the 3D groups (session 31,
+//! after each row's chunks came to choose their candidates before any was searched), each
+//! row's figures side by side. Machines differ between sessions: compare the columns, not
+//! these figures with older ones.
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|

@@ -29,8 +29,9 @@
 //! best: [`Table::ring_inserted`].) Where the network allows,
 //! it runs [streamed](Selection::streamed): each candidate is made where the network takes
 //! it, and only the best `k` are live at once (all 27 of a 3D chunk spilled to the stack
-//! otherwise). Rows with fewer than 16 samples per cell (a spacing above 1/16 cell), whose
-//! chunks would leave lanes idle, take the per-point path itself.
+//! otherwise). Rows with few samples per cell, whose chunks would leave most lanes idle, take
+//! the per-point path itself: below 16 a cell, or fewer where tables still pay
+//! ([`table_samples`]).
 
 use std::mem::MaybeUninit;
 
@@ -83,15 +84,15 @@ impl Band<'_> {
 }
 
 /// Renders `band` with SIMD lanes on the widest instruction set the CPU has: from tables where
-/// cells hold 16 samples or more (1D to 3D, with AVX2 or AVX-512), point by point otherwise.
+/// cells hold [`table_samples`] samples or more along axis 0 (1D to 3D, with AVX2 or AVX-512),
+/// point by point otherwise.
 pub(crate) fn run_band<const D: usize, const N: usize, const K: usize>(band: Band<'_>)
 where
     Shape<D, K>: Home,
 {
     type Unit<const D: usize, const K: usize> = <Shape<D, K> as Home>::Unit;
-    // Tables pay where a cell holds 16 samples or more: chunks fill their lanes. (In 4D, 27
-    // lines of table per row buy less, and the per-point path serves.)
-    let band = if D <= 3 && band.spacing * LANES as f32 <= 1.0 {
+    // (In 4D, 27 lines of table per row buy less, and the per-point path serves.)
+    let band = if D <= 3 && band.spacing * const { table_samples(D, K) } <= 1.0 {
         match Unit::<D, K>::dispatch_wide(TableBand::<D, N, K>(band)) {
             Ok(()) => return,
             Err(TableBand(band)) => band,
@@ -100,6 +101,28 @@ where
         band
     };
     Unit::<D, K>::dispatch(PointBand::<D, N, K>(band));
+}
+
+/// The fewest samples a cell must hold along axis 0 for rows of `d` dimensions and the `k`
+/// nearest points to render from tables. A table's chunk costs about the same however few of
+/// its 16 lanes hold samples; the per-point path fills every lane but hashes each lane's cells,
+/// and for F4 at high jitter searches the exact search's whole ring in nearly every chunk,
+/// where a table's chunk skips the ring cells out of its lanes' reach. Chosen where the two
+/// cost about the same (session 34, AVX2, one thread, exact search, jitter 1; ns a sample, per
+/// point against tables, a few runs): 2D F1 at 4 samples a cell 7.5-11 against 7.0-9.8, at 2
+/// 9.8 against 21; 2D F2 at 8 11-15 against 6.2-10, at 4 19 against 21; 2D F4 at 2 98-174
+/// against 66-114, at 1 111-126 against 105-160; 3D F1 at 4 31-35 against 22-35, at 2 34-35
+/// against 48-61; 3D F4 at 4 484-491 against 218-222, at 2 192 against 292. 2D F3 stays at 16
+/// (at 8, 39-46 against 55-58: its networks compile to masked stores, slow on AMD's Zen), and
+/// so do 1D and 3D F2 and F3, not measured.
+const fn table_samples(d: usize, k: usize) -> f32 {
+    match (d, k) {
+        (2 | 3, 1) => 4.0,
+        (2, 2) => 8.0,
+        (2, 4) => 2.0,
+        (3, 4) => 4.0,
+        _ => LANES as f32,
+    }
 }
 
 /// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a

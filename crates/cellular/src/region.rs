@@ -91,7 +91,7 @@ where
     Shape<D, K>: Home,
 {
     type Unit<const D: usize, const K: usize> = <Shape<D, K> as Home>::Unit;
-    // (In 4D, 27 lines of table per row buy less, and the per-point path serves.)
+    // In 4D, 27 lines of table per row buy less, and the per-point path serves.
     let band = if D <= 3 && band.spacing * const { table_samples(D, K) } <= 1.0 {
         match Unit::<D, K>::dispatch_wide(TableBand::<D, N, K>(band)) {
             Ok(()) => return,

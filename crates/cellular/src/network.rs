@@ -366,29 +366,54 @@ impl<const N: usize, const K: usize> Selection<N, K> {
     }
 }
 
-/// `t` sorted by insertion, stably: the first comparators of an insertion network
-/// ([`Network::selects_by_insertion`]) in their order, `(m - 1, m)` down to `(0, 1)` for each
-/// slot `m`.
+/// `t` sorted by insertion, stably: the outputs of the first comparators of an insertion
+/// network ([`Network::selects_by_insertion`]), `(m - 1, m)` down to `(0, 1)` for each slot `m`,
+/// each slot shifted into the sorted ones before it ([`shifted_in`]).
 #[inline(always)]
 fn sorted_by_insertion<R: Real, T: Keyed<R>, const K: usize>(t: [T; K]) -> [T; K] {
     let mut t = t;
     for m in 1..K {
-        for i in (1..=m).rev() {
-            (t[i - 1], t[i]) = compare(t[i - 1], t[i]);
-        }
+        t = shifted_in(t, m, t[m]);
     }
     t
 }
 
-/// Inserts `c` into the sorted `best`, dropping the largest: the insertion network's
-/// comparators for one further slot, `(K - 1, c)` (whose loser is never read again) and then
-/// `(i - 1, i)` for `i` from `K - 1` down to 1. Of equal keys, the earlier stays in front.
+/// Inserts `c` into the sorted `best`, dropping the largest: the outputs of the insertion
+/// network's comparators for one further slot, `(K - 1, c)` (whose loser is never read again)
+/// and then `(i - 1, i)` for `i` from `K - 1` down to 1. Of equal keys, the earlier stays in
+/// front. Each slot is chosen from comparisons of `c` with the slots, all independent, rather
+/// than comparator after comparator: the same bits, in a shorter chain.
 #[inline(always)]
 pub fn insert<R: Real, T: Keyed<R>, const K: usize>(best: &mut [T; K], c: T) {
-    (best[K - 1], _) = compare(best[K - 1], c);
-    for i in (1..K).rev() {
-        (best[i - 1], best[i]) = compare(best[i - 1], best[i]);
+    *best = shifted_in(*best, K, c);
+}
+
+/// `c` inserted into `t`'s first `len` slots, which are sorted, as the comparators
+/// `(len - 1, c)`, then `(i - 1, i)` down to `(0, 1)` leave them: `c` goes behind every key not
+/// above its own, the slots from there on move up one (the last of them is dropped where
+/// `len = K`), the rest stay. Each output is chosen from its slot, the one before and `c` by
+/// comparisons of `c` with the slots, all independent, instead of comparator after comparator:
+/// the same bits in a shorter chain, and (as LLVM compiles the comparators' in-place selects
+/// on AVX2) without masked stores, which Zen microcodes.
+#[inline(always)]
+fn shifted_in<R: Real, T: Keyed<R>, const K: usize>(t: [T; K], len: usize, c: T) -> [T; K] {
+    let mut out = t;
+    // Whether `c` goes in front of the slot before, which so moves up into this one.
+    let mut in_front_before = None;
+    for i in 0..K.min(len + 1) {
+        let (here, in_front) = if i < len {
+            let in_front = c.key().lt(t[i].key());
+            (T::select(in_front, c, t[i]), Some(in_front))
+        } else {
+            (c, None)
+        };
+        out[i] = match in_front_before {
+            Some(m) => T::select(m, t[i - 1], here),
+            None => here,
+        };
+        in_front_before = in_front;
     }
+    out
 }
 
 /// One comparator on a pair of values: `(lo, hi)` in order, swapped where the high one's key
@@ -415,14 +440,13 @@ const _: () = assert!(UNROLLED == 32, "Selection::apply writes out 32 comparator
 mod tests {
     use super::*;
 
-    fn run(net: &Network, v: &[u32]) -> Vec<u32> {
+    /// `net` run on `v`, comparator after comparator, layer after layer.
+    fn run<T: Keyed<f32>>(net: &Network, v: &[T]) -> Vec<T> {
         let mut v = v.to_vec();
         for l in 0..net.depth() {
             for &(i, j) in net.layer(l) {
                 let (i, j) = (i as usize, j as usize);
-                if v[j] < v[i] {
-                    v.swap(i, j);
-                }
+                (v[i], v[j]) = compare(v[i], v[j]);
             }
         }
         v
@@ -433,10 +457,10 @@ mod tests {
     fn zero_one_holds(net: &Network, k: usize) -> bool {
         let n = net.len();
         (0u32..1 << n).all(|bits| {
-            let v: Vec<u32> = (0..n).map(|i| (bits >> i) & 1).collect();
+            let v: Vec<f32> = (0..n).map(|i| ((bits >> i) & 1) as f32).collect();
             let out = run(net, &v);
             let mut sorted = v.clone();
-            sorted.sort_unstable();
+            sorted.sort_by(f32::total_cmp);
             out[..k] == sorted[..k]
         })
     }
@@ -618,6 +642,31 @@ mod tests {
         up_to_four!(check_among, 27, 3);
         check_among::<32, 1>(4);
         check_among::<32, 4>(5);
+    }
+
+    /// [`sorted_by_insertion`] and [`insert`] compute each slot from comparisons with the
+    /// candidate ([`shifted_in`]), not comparator by comparator: the same keys and payloads as
+    /// the insertion network's comparators, on keys with many ties, whether or not the
+    /// selection chooses that network.
+    fn check_shifted_in<const N: usize, const K: usize>(seed: u32) {
+        let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
+        for _ in 0..2000 {
+            let t = tagged::<N>(&mut state, |bits, _| (bits >> 30) as f32);
+            let mut best = sorted_by_insertion::<f32, Tagged, K>(array(|i| t.0[i]));
+            for &c in &t.0[K..] {
+                insert(&mut best, c);
+            }
+            let by_comparators = run(&Network::insertion(N, K), &t.0);
+            let seen = |c: &[Tagged]| c.iter().map(|c| (c.key, c.tag)).collect::<Vec<_>>();
+            assert_eq!(seen(&best), seen(&by_comparators[..K]), "n = {N}, k = {K}");
+        }
+    }
+
+    #[test]
+    fn insertion_by_shifting_gives_the_comparators_bits() {
+        up_to_four!(check_shifted_in, 5, 6);
+        up_to_four!(check_shifted_in, 9, 7);
+        up_to_four!(check_shifted_in, 27, 8);
     }
 
     #[test]

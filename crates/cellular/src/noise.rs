@@ -12,7 +12,7 @@ use crate::exact::{Plan, Search};
 use crate::hash::seed_offset;
 use crate::metric::Metric;
 #[cfg(feature = "render")]
-use crate::region::{Band, Place, row_chunks, run_band};
+use crate::region::{Band, Place, from_tables, row_chunks, run_band};
 
 /// Rows per task of [`Noise::render_into`]: enough for rows in one cell to share their
 /// feature points, few enough to keep both cores busy on small regions.
@@ -478,7 +478,8 @@ impl Noise {
         // their feature points. Each band is a task of its own: left to split adaptively, rayon
         // ran up to a quarter of the bands as one task, which the other core could not share,
         // and a core idled for about a tenth of a two-thread render.
-        let chunks = row_chunks(axes[0], sp, row);
+        let dims = self.config.dims;
+        let chunks = if from_tables(dims, k, sp) { row_chunks(axes[0], sp, row) } else { Vec::new() };
         let band = row * k * BAND_ROWS;
         distances.spare_capacity_mut()[..total]
             .par_chunks_mut(band)
@@ -495,7 +496,7 @@ impl Noise {
                     distances: d,
                     ids: id,
                 };
-                by_shape!(self.config.dims, k, run_band(band))
+                by_shape!(dims, k, run_band(band))
             });
         // SAFETY: the chunks cover the first `total` elements of both buffers, and the row
         // renderer writes every element of its chunk (a panic there never reaches this line).

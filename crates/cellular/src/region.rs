@@ -10,13 +10,14 @@
 //! lanes' axis-0 deltas, instead of hashing; so do the candidates of the exact search's ring, where
 //! a chunk needs them. The base block's points and ids are gathered into one record per cell when
 //! a table is made, so that a chunk finds them all in one place; its key shares, which change
-//! from row to row, are read from the table's lines in 1D and 2D, a run of consecutive entries
+//! from row to row, are read from the table's lines in 2D, a run of consecutive entries
 //! per line of the block ([`Table::base_rest`]), and gathered into records per row in 3D (see
 //! [`Table::BY_LINE`]). In 3D a chunk visits only the candidates that can be among the `k`
 //! nearest to one of its lanes ([`Table::contenders`], found for all of a row's chunks before
 //! they are searched). Every row of a region is cut into the same chunks, so the chunks' cells
-//! and lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made in 1D to
-//! 3D with AVX2 or AVX-512, where they pay for their code.
+//! and lanes along axis 0 are found once per render ([`row_chunks`]). Tables are made in 2D and
+//! 3D with AVX2 or AVX-512, where they pay for their code: a 1D row has no other rows to share
+//! its table with, and renders faster point by point ([`table_samples`]).
 //!
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
@@ -30,7 +31,7 @@
 //! it runs [streamed](Selection::streamed): each candidate is made where the network takes
 //! it, and only the best `k` are live at once (all 27 of a 3D chunk spilled to the stack
 //! otherwise). Rows with few samples per cell, whose chunks would leave most lanes idle, take
-//! the per-point path itself: below 16 a cell, or fewer where tables still pay
+//! the per-point path itself: below 4 a cell, or more where tables pay less
 //! ([`table_samples`]).
 
 use std::mem::MaybeUninit;
@@ -68,7 +69,8 @@ pub(crate) struct Band<'a> {
     /// Where each row lies along the other axes.
     pub(crate) rows: &'a [Place],
     /// The chunks every row is cut into along axis 0 ([`row_chunks`]): the same for every row
-    /// of a region, so found once per render.
+    /// of a region, so found once per render, and only where it renders [`from_tables`] (a 1D
+    /// row spent more time there than in its per-point search).
     pub(crate) chunks: &'a [CellChunk],
     /// Where the rows' distances go; every one is written.
     pub(crate) distances: &'a mut [MaybeUninit<f32>],
@@ -84,15 +86,14 @@ impl Band<'_> {
 }
 
 /// Renders `band` with SIMD lanes on the widest instruction set the CPU has: from tables where
-/// cells hold [`table_samples`] samples or more along axis 0 (1D to 3D, with AVX2 or AVX-512),
-/// point by point otherwise.
+/// [`from_tables`] says so and the CPU has AVX2 or AVX-512, point by point otherwise.
 pub(crate) fn run_band<const D: usize, const N: usize, const K: usize>(band: Band<'_>)
 where
     Shape<D, K>: Home,
 {
     type Unit<const D: usize, const K: usize> = <Shape<D, K> as Home>::Unit;
-    // In 4D, 27 lines of table per row buy less, and the per-point path serves.
-    let band = if D <= 3 && band.spacing * const { table_samples(D, K) } <= 1.0 {
+    // Tables only in 2D and 3D, so that no 1D or 4D table kernel is compiled.
+    let band = if const { D == 2 || D == 3 } && from_tables(D, K, band.spacing) {
         match Unit::<D, K>::dispatch_wide(TableBand::<D, N, K>(band)) {
             Ok(()) => return,
             Err(TableBand(band)) => band,
@@ -103,26 +104,29 @@ where
     Unit::<D, K>::dispatch(PointBand::<D, N, K>(band));
 }
 
+/// Whether rows of `dims` dimensions, the `k` nearest points and `spacing` render from tables:
+/// in 2D and 3D, where a cell holds [`table_samples`] samples or more along axis 0. (In 4D, 27
+/// lines of table per row buy less, and in 1D a row has no other rows to share its table with:
+/// the per-point path serves.) Only then does a render need its rows' chunks ([`row_chunks`]).
+pub(crate) fn from_tables(dims: usize, k: usize, spacing: f32) -> bool {
+    (2..=3).contains(&dims) && spacing * table_samples(dims, k) <= 1.0
+}
+
 /// The fewest samples a cell must hold along axis 0 for rows of `d` dimensions and the `k`
 /// nearest points to render from tables. A table's chunk costs about the same however few of
 /// its 16 lanes hold samples; the per-point path fills every lane but hashes each lane's cells,
-/// and for F4 at high jitter searches the exact search's whole ring in nearly every chunk,
-/// where a table's chunk skips the ring cells out of its lanes' reach. Chosen where the two
-/// cost about the same (session 34, AVX2, one thread, exact search, jitter 1; ns a sample, per
-/// point against tables, a few runs): 2D F1 at 4 samples a cell 7.5-11 against 7.0-9.8, at 2
-/// 9.8 against 21; 2D F2 at 8 11-15 against 6.2-10, at 4 19 against 21; 2D F4 at 2 98-174
-/// against 66-114, at 1 111-126 against 105-160; 3D F1 at 4 31-35 against 22-35, at 2 34-35
-/// against 48-61; 3D F4 at 4 484-491 against 218-222, at 2 192 against 292. 2D F3 stays at 16
-/// (at 8, 39-46 against 55-58: its networks compile to masked stores, slow on AMD's Zen), and
-/// so do 1D and 3D F2 and F3, not measured.
+/// and for F3 and F4 at high jitter searches more of the exact search's ring, where a table's
+/// chunk skips the ring cells out of its lanes' reach. Chosen where the two cost about the
+/// same (session 35, AVX2, one thread, exact search, jitter 1, 1024^2 in 2D and 128^3 in 3D; ns
+/// a sample, per point against tables, at 4 samples a cell and at 2): 2D F1 15 against 7.4, 12
+/// against 15; 2D F3 31 against 28, 27 against 45; 2D F4 53 against 45, 43 against 59; 3D F1
+/// 27 against 20, 27 against 41; 3D F2 41 against 30, 32 against 54; 3D F3 88 against 43, 39
+/// against 66; 3D F4 188 against 77, 74 against 99. 2D F2 at 8 (11 against 8.0; at 4, 11
+/// against 15). In 1D, where tables were made until session 35, the per-point path was faster
+/// at every spacing measured, 64 samples a cell included (F1 2.2 against 6.3, F2 5.4 against
+/// 7.0), once renders that take it stopped cutting their row into chunks.
 const fn table_samples(d: usize, k: usize) -> f32 {
-    match (d, k) {
-        (2 | 3, 1) => 4.0,
-        (2, 2) => 8.0,
-        (2, 4) => 2.0,
-        (3, 4) => 4.0,
-        _ => LANES as f32,
-    }
+    if d == 2 && k == 2 { 8.0 } else { 4.0 }
 }
 
 /// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a
@@ -217,8 +221,8 @@ where
     #[inline(always)]
     fn run(self) {
         let band = self.0;
-        if D > 3 {
-            unreachable!("rows have tables in 1D to 3D");
+        if D < 2 || D > 3 {
+            unreachable!("rows have tables in 2D and 3D");
         }
         let plan = band.noise.plan();
         let lat = band.noise.lattice::<F32x16, D>(U32x16::splat);
@@ -433,7 +437,7 @@ struct Table<const D: usize, const N: usize> {
     /// Cell ids: line `m`, entry `e` at `m * width + e`.
     ids: Vec<u32>,
     /// The key's share along the other axes ([`Metric::rest_key`]) of each entry, for the
-    /// row being rendered: line `m`, entry `e` at `m * width + e` (empty in 1D).
+    /// row being rendered: line `m`, entry `e` at `m * width + e`.
     rest: Vec<f32>,
     /// Per candidate, the index of its axis-0 offset for a chunk in the row's first cell.
     offset_at: [usize; N],
@@ -457,8 +461,8 @@ struct Table<const D: usize, const N: usize> {
 impl<const D: usize, const N: usize> Table<D, N> {
     /// Whether chunks read the base block's key shares from the table's lines
     /// ([`Table::base_rest`]) rather than from records gathered per cell and row
-    /// ([`Table::cell_rest`]): where LLVM writes a chunk's candidates out (the 3 or 5 of 1D, the
-    /// 9 of 2D), reading the lines saves the gather and costs one bounds check per line. In 3D
+    /// ([`Table::cell_rest`]): where LLVM writes a chunk's candidates out (the 9 of 2D),
+    /// reading the lines saves the gather and costs one bounds check per line. In 3D
     /// it keeps the 27 in a loop, where the lines cost a division and a check per candidate:
     /// the 3D F1 kernel ran 1155 instructions a chunk with them (AVX2), 786 with records; 2D F1
     /// 216 with the lines, 238 with records.
@@ -491,7 +495,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
             line_at: vec![0; lines],
             offsets: vec![0.0; lines * D * width],
             ids: vec![0; lines * width],
-            rest: vec![0.0; if D > 1 { lines * width } else { 0 }],
+            rest: vec![0.0; lines * width],
             offset_at: [0; N],
             id_at: [0; N],
             ring: Vec::new(),
@@ -564,9 +568,6 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// the same deltas, by the same operations, as the per-point search's.
     #[inline(always)]
     fn measure(&mut self, metric: Metric, local: [f32; 4], ring: bool) {
-        if D == 1 {
-            return;
-        }
         let width = self.width;
         let lines = if ring { self.line_offsets.len() } else { self.base_lines };
         for (m, o) in self.line_offsets[..lines].iter().enumerate() {
@@ -601,7 +602,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// line of the block (`w` of them, the block's width along axis 0) are consecutive entries
     /// of one line of the table, so candidate `n`'s share is entry `n % w` of run `n / w`. One
     /// bounds check per line and chunk, where records gathered per cell took a copy per line,
-    /// row and cell. Empty in 1D, and where the shares are gathered ([`Table::BY_LINE`]).
+    /// row and cell. Empty where the shares are gathered ([`Table::BY_LINE`]).
     #[inline(always)]
     fn base_rest(&self, at: usize) -> [&[f32]; BASE_LINES] {
         let w = const { block_width(D, N) };
@@ -609,7 +610,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
         array(
             #[inline(always)]
             |l| {
-                if D == 1 || !Self::BY_LINE || l >= N / w {
+                if !Self::BY_LINE || l >= N / w {
                     return &[][..];
                 }
                 let first = self.id_at[l * w] + at;
@@ -626,26 +627,19 @@ impl<const D: usize, const N: usize> Table<D, N> {
         (self.base_rest(at), if Self::BY_LINE { const { &[0.0; N] } } else { &self.cell_rest[at] })
     }
 
-    /// Base-block candidate `n`'s share, from [`Table::shares`] (0 in 1D).
+    /// Base-block candidate `n`'s share, from [`Table::shares`].
     #[inline(always)]
     fn share((lines, record): &([&[f32]; BASE_LINES], &[f32; N]), n: usize) -> f32 {
         let w = const { block_width(D, N) };
-        if D == 1 {
-            0.0
-        } else if Self::BY_LINE {
-            lines[n / w][n % w]
-        } else {
-            record[n]
-        }
+        if Self::BY_LINE { lines[n / w][n % w] } else { record[n] }
     }
 
     /// The key of a feature point that lies at `placed` along axis 0 from the cell of lanes at
-    /// `local0` ([`placed_along`]), whose key share along the other axes is `rest` (unused in
-    /// 1D).
+    /// `local0` ([`placed_along`]), whose key share along the other axes is `rest`.
     #[inline(always)]
     fn key(metric: Metric, placed: f32, rest: f32, local0: F32x16) -> F32x16 {
         let d0 = delta_from(F32x16::splat(placed), local0);
-        if D == 1 { metric.key(Tuple([d0])) } else { metric.key_with_rest(d0, F32x16::splat(rest)) }
+        metric.key_with_rest(d0, F32x16::splat(rest))
     }
 
     /// The candidate with [`Table::key`] and cell id `id`.
@@ -705,7 +699,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
     #[inline(always)]
     fn least_key(metric: Metric, placed: f32, rest: f32, span: (f32, f32)) -> f32 {
         let (least, _) = delta_sizes(placed, span);
-        if D == 1 { metric.key(Tuple([least])) } else { metric.key_with_rest(least, rest) }
+        metric.key_with_rest(least, rest)
     }
 
     /// `best` with the exact search's ring inserted for a chunk in cell `at` of the row whose
@@ -762,13 +756,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
     }
 
     /// Ring cell `cell`'s key share along the other axes for a chunk in cell `at` of the row at
-    /// `local` there (0 in 1D), computed from its jittered offsets as [`Table::measure`]
+    /// `local` there, computed from its jittered offsets as [`Table::measure`]
     /// computes it, with the same bits, where rows do not measure the ring's lines.
     #[inline(always)]
     fn ring_rest(&self, metric: Metric, (at, local): (usize, [f32; 4]), cell: &RingCell<D>) -> f32 {
-        if D == 1 {
-            return 0.0;
-        }
         rest_share::<f32, D>(
             metric,
             local,
@@ -786,10 +777,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
     }
 
     /// Ring cell `cell`'s key share along the other axes for a chunk in cell `at` of the row
-    /// (0 in 1D), as [`Table::measure`] measured it where it measured the ring's lines.
+    /// as [`Table::measure`] measured it where it measured the ring's lines.
     #[inline(always)]
     fn measured_rest(&self, at: usize, cell: &RingCell<D>) -> f32 {
-        if D == 1 { 0.0 } else { self.rest[at + cell.id_at] }
+        self.rest[at + cell.id_at]
     }
 
     /// Of base-block candidates `from..from + 16` of a cell, whose points along axis 0 and key
@@ -1056,8 +1047,6 @@ mod tests {
             gather(&mut one_by_one, &entries, &table.id_at, |_, v| v);
             assert_eq!(lines, one_by_one, "{D}D, radius {radius}");
         }
-        check::<1, 3>(1);
-        check::<1, 5>(3);
         check::<2, 9>(1);
         check::<2, 9>(2);
         check::<3, 27>(1);

@@ -107,12 +107,19 @@
 //! would, and runs at about the speeds above (within this VM's noise of them) with or without
 //! the fixed threshold.
 //!
+//! Since session 35 the insertion networks choose each slot from comparisons with the new
+//! candidate, all independent ([`network::insert`]), instead of selecting in place, which LLVM
+//! compiled to AVX2 masked stores, microcoded on AMD's Zen: with the same bits, exact renders
+//! of 2D F3 from tables at 16 samples a cell went from 31.1 to 10.0 ns a sample, and of 3D F4
+//! at 8 from 124 to 48.5 ns (one thread; the README has the table).
+//!
 //! ## Features
 //!
 //! `render` (on by default): `Noise::render` and `Noise::render_into`, with `Region` and
 //! `Field`. Their SIMD kernels (16 shapes of dimension and k, point by point on every
-//! instruction set and from tables on AVX2 and AVX-512) are nearly all of this crate's release
-//! build: 2692 s on one core here with them, 29 s without. A crate that only runs the search
+//! instruction set, and the 2D and 3D ones from tables on AVX2 and AVX-512) are nearly all of
+//! this crate's release build: 2692 s on one core here with them (measured before
+//! session 35 took out the 1D tables), 29 s without. A crate that only runs the search
 //! inside its own generic code, as `worley-materials` does, can depend on this one with
 //! `default-features = false`.
 //!

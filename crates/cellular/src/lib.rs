@@ -52,7 +52,8 @@
 //!
 //! `cargo bench -p worley-cellular --bench peers` runs ours and the peers side by side (see
 //! the bench's docs for what each line does). `Noise::render` takes the region's rows in
-//! bands; rows in the same cells share a table of each cell's feature point, hashed once, and
+//! bands (and long rows that render point by point, a 1D region's one row among them, in
+//! segments of 2048 samples, so that every core gets a share); rows in the same cells share a table of each cell's feature point, hashed once, and
 //! chunks of 16 samples in a cell read their candidates from it (the crate's `region` module),
 //! with the per-point path's bits; the per-point column is the same render at twice the
 //! spacing (in these runs; at eight times since session 34, when tables came to serve cells of

@@ -1,6 +1,8 @@
 //! The friendly API: a validated configuration, per-point samples, and region rendering on
 //! all cores with SIMD lanes.
 
+#[cfg(feature = "render")]
+use std::mem::MaybeUninit;
 use std::num::Wrapping;
 
 #[cfg(feature = "render")]
@@ -18,6 +20,12 @@ use crate::region::{Band, Place, from_tables, row_chunks, run_band};
 /// feature points, few enough to keep both cores busy on small regions.
 #[cfg(feature = "render")]
 const BAND_ROWS: usize = 16;
+
+/// Samples per task of [`Noise::render_into`] along a row longer than this that renders point by
+/// point: a 1D region's one row, say, which would otherwise be one task, on one core. A multiple
+/// of the lanes, so that every segment but a row's last fills all of its chunks.
+#[cfg(feature = "render")]
+const SEGMENT: usize = 2048;
 
 /// An invalid configuration or input.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -477,27 +485,41 @@ impl Noise {
         // in parallel (no serial zeroing first); rows of a band that share their cells share
         // their feature points. Each band is a task of its own: left to split adaptively, rayon
         // ran up to a quarter of the bands as one task, which the other core could not share,
-        // and a core idled for about a tenth of a two-thread render.
+        // and a core idled for about a tenth of a two-thread render. Rows rendered point by
+        // point share nothing, and long ones are cut into segments, a task each.
         let dims = self.config.dims;
-        let chunks = if from_tables(dims, k, sp) { row_chunks(axes[0], sp, row) } else { Vec::new() };
-        let band = row * k * BAND_ROWS;
-        distances.spare_capacity_mut()[..total]
-            .par_chunks_mut(band)
-            .zip(ids.spare_capacity_mut()[..total].par_chunks_mut(band))
-            .zip(places.par_chunks(BAND_ROWS))
-            .with_max_len(1)
-            .for_each(|((d, id), rows)| {
-                let band = Band {
-                    noise: self,
-                    x0: axes[0],
-                    spacing: sp,
-                    rows,
-                    chunks: &chunks,
-                    distances: d,
-                    ids: id,
-                };
-                by_shape!(dims, k, run_band(band))
-            });
+        let tables = from_tables(dims, k, sp);
+        let chunks = if tables { row_chunks(axes[0], sp, row) } else { Vec::new() };
+        let render = |first: usize,
+                      rows: &[Place],
+                      distances: &mut [MaybeUninit<f32>],
+                      ids: &mut [MaybeUninit<u32>]| {
+            let band =
+                Band { noise: self, x0: axes[0], first, spacing: sp, rows, chunks: &chunks, distances, ids };
+            by_shape!(dims, k, run_band(band))
+        };
+        let (out_d, out_id) =
+            (&mut distances.spare_capacity_mut()[..total], &mut ids.spare_capacity_mut()[..total]);
+        if !tables && row > SEGMENT {
+            let (line, segment) = (row * k, SEGMENT * k);
+            out_d.par_chunks_mut(line).zip(out_id.par_chunks_mut(line)).zip(&places).for_each(
+                |((d, id), place)| {
+                    d.par_chunks_mut(segment)
+                        .zip(id.par_chunks_mut(segment))
+                        .enumerate()
+                        .with_max_len(1)
+                        .for_each(|(s, (d, id))| render(s * SEGMENT, std::slice::from_ref(place), d, id))
+                },
+            );
+        } else {
+            let band = row * k * BAND_ROWS;
+            out_d
+                .par_chunks_mut(band)
+                .zip(out_id.par_chunks_mut(band))
+                .zip(places.par_chunks(BAND_ROWS))
+                .with_max_len(1)
+                .for_each(|((d, id), rows)| render(0, rows, d, id));
+        }
         // SAFETY: the chunks cover the first `total` elements of both buffers, and the row
         // renderer writes every element of its chunk (a panic there never reaches this line).
         unsafe {

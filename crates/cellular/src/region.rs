@@ -64,6 +64,9 @@ pub(crate) struct Band<'a> {
     pub(crate) noise: &'a Noise,
     /// Cell and local offset of every row's first sample along axis 0.
     pub(crate) x0: (i32, f32),
+    /// The index along axis 0 of the band's first sample in each of its rows: 0 but in a
+    /// segment of a row rendered point by point.
+    pub(crate) first: usize,
     /// Spacing between samples, in cells.
     pub(crate) spacing: f32,
     /// Where each row lies along the other axes.
@@ -201,7 +204,7 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for PointBand<'_
         let rows = band.distances.chunks_mut(n * K).zip(band.ids.chunks_mut(n * K));
         for (place, (distances, ids)) in band.rows.iter().zip(rows) {
             for i in (0..n).step_by(LANES) {
-                let (c, l) = chunk::<D>((band.x0, band.spacing), place, i);
+                let (c, l) = chunk::<D>((band.x0, band.spacing), place, band.first + i);
                 let found = nearest_ids::<F32x16, D, N, K>(band.noise.plan(), &lat, c, l);
                 store(&found, i, (n - i).min(LANES), distances, ids);
             }
@@ -224,6 +227,7 @@ where
         if D < 2 || D > 3 {
             unreachable!("rows have tables in 2D and 3D");
         }
+        debug_assert_eq!(band.first, 0, "rows rendered from tables are whole");
         let plan = band.noise.plan();
         let lat = band.noise.lattice::<F32x16, D>(U32x16::splat);
         let n = band.row_len::<K>();

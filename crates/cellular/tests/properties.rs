@@ -208,6 +208,25 @@ fn renders_agree_with_the_per_point_path_and_across_thread_counts() {
     }
 }
 
+/// Rows rendered point by point that are longer than one task's segment (a 1D region's one row,
+/// say) are cut into segments, a task each: every sample keeps the per-point path's bits, at
+/// the segments' borders too, on one thread and two.
+#[test]
+fn long_rows_render_in_segments_with_the_per_point_paths_bits() {
+    let cases: [(&[u32], f64); 4] =
+        [(&[5000], 0.37), (&[4097], 1.0 / 64.0), (&[4500, 2], 0.6), (&[2100, 1, 2, 1], 0.7)];
+    for (size, spacing) in cases {
+        for k in 1..=4 {
+            let dims = size.len();
+            let noise = Cellular::default().dims(dims).k(k).seed(k as u32).build().unwrap();
+            let region = Region { origin: vec![-3.2; dims], size: size.to_vec(), spacing };
+            let one = render_on(1, &noise, &region);
+            assert_eq!(one, render_on(2, &noise, &region), "{size:?}, k = {k}, on 1 and 2 threads");
+            assert_per_point(&noise, &region, &one, &format!("{size:?}, k = {k}"));
+        }
+    }
+}
+
 #[test]
 fn bad_settings_are_typed_errors_with_clear_messages() {
     let cases: Vec<(Cellular, &str)> = vec![

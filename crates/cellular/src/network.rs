@@ -381,11 +381,21 @@ fn sorted_by_insertion<R: Real, T: Keyed<R>, const K: usize>(t: [T; K]) -> [T; K
 /// Inserts `c` into the sorted `best`, dropping the largest: the outputs of the insertion
 /// network's comparators for one further slot, `(K - 1, c)` (whose loser is never read again)
 /// and then `(i - 1, i)` for `i` from `K - 1` down to 1. Of equal keys, the earlier stays in
-/// front. Each slot is chosen from comparisons of `c` with the slots, all independent, rather
-/// than comparator after comparator: the same bits, in a shorter chain.
+/// front. For `K` of 3 or more, each slot is chosen from comparisons of `c` with the slots, all
+/// independent, rather than comparator after comparator: the same bits, in a shorter chain.
 #[inline(always)]
 pub fn insert<R: Real, T: Keyed<R>, const K: usize>(best: &mut [T; K], c: T) {
-    *best = shifted_in(*best, K, c);
+    if K <= 2 {
+        // Comparator after comparator: exact 2D F2 from tables took 4.1 ns a sample so against
+        // 5.1 shifted in (session 36, AVX2, one thread). From K = 3 on, LLVM compiles their
+        // in-place selects to masked stores.
+        (best[K - 1], _) = compare(best[K - 1], c);
+        for i in (1..K).rev() {
+            (best[i - 1], best[i]) = compare(best[i - 1], best[i]);
+        }
+    } else {
+        *best = shifted_in(*best, K, c);
+    }
 }
 
 /// `c` inserted into `t`'s first `len` slots, which are sorted, as the comparators
@@ -644,10 +654,10 @@ mod tests {
         check_among::<32, 4>(5);
     }
 
-    /// [`sorted_by_insertion`] and [`insert`] compute each slot from comparisons with the
-    /// candidate ([`shifted_in`]), not comparator by comparator: the same keys and payloads as
-    /// the insertion network's comparators, on keys with many ties, whether or not the
-    /// selection chooses that network.
+    /// [`sorted_by_insertion`] and [`insert`] (for `k` of 3 or more) compute each slot from
+    /// comparisons with the candidate ([`shifted_in`]), not comparator by comparator: the same
+    /// keys and payloads as the insertion network's comparators, on keys with many ties,
+    /// whether or not the selection chooses that network.
     fn check_shifted_in<const N: usize, const K: usize>(seed: u32) {
         let mut state = seed.wrapping_mul(0x9e37_79b9) | 1;
         for _ in 0..2000 {

@@ -58,8 +58,9 @@ pub(crate) struct Place {
     pub(crate) local: [f32; 4],
 }
 
-/// Consecutive rows of a region, rendered by one task: axis 0 varies along a row; the output
-/// slices hold the rows one after the other, `K` distances and ids per sample.
+/// Consecutive rows of a region, or one segment of a long row ([`Band::first`]), rendered by
+/// one task: axis 0 varies along a row; the output slices hold the rows one after the other,
+/// `K` distances and ids per sample.
 pub(crate) struct Band<'a> {
     pub(crate) noise: &'a Noise,
     /// Cell and local offset of every row's first sample along axis 0.
@@ -82,7 +83,7 @@ pub(crate) struct Band<'a> {
 }
 
 impl Band<'_> {
-    /// Samples per row.
+    /// Samples per row of the band (of the segment, where the band is one).
     fn row_len<const K: usize>(&self) -> usize {
         self.distances.len() / (K * self.rows.len())
     }

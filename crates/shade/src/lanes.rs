@@ -241,6 +241,10 @@ impl Real for F32x16 {
         if m.any() { then().zip(otherwise, &mut SelectZip(m)) } else { otherwise }
     }
     #[inline(always)]
+    fn lazy_update<B: Bundle<Self>>(m: M32x16, then: impl FnOnce() -> B, otherwise: B) -> B {
+        if m.any() { then() } else { otherwise }
+    }
+    #[inline(always)]
     fn out_of_line<H: Home, F: LaneKernel>(routine: F) -> F::Output {
         H::Unit::dispatch(routine)
     }
@@ -563,19 +567,19 @@ mod tests {
     }
 
     #[test]
-    fn lazy_select_skips_when_no_lane_needs_it() {
-        let mut ran = false;
-        let none = M32x16::splat(false);
-        let r = F32x16::lazy_select(
-            none,
-            || {
+    fn lazy_select_and_update_skip_when_no_lane_needs_them() {
+        type Lazy = fn(M32x16, &mut dyn FnMut() -> F32x16, F32x16) -> F32x16;
+        let select: Lazy = |m, then, otherwise| F32x16::lazy_select(m, then, otherwise);
+        let update: Lazy = |m, then, otherwise| F32x16::lazy_update(m, then, otherwise);
+        for lazy in [select, update] {
+            let mut ran = false;
+            let mut then = || {
                 ran = true;
                 F32x16::splat(1.0)
-            },
-            F32x16::splat(2.0),
-        );
-        assert!(!ran);
-        assert_eq!(r, F32x16::splat(2.0));
+            };
+            assert_eq!(lazy(M32x16::splat(false), &mut then, F32x16::splat(2.0)), F32x16::splat(2.0));
+            assert!(!ran);
+        }
         let some = F32x16::ramp(0.0).lt(F32x16::splat(1.0));
         let r = F32x16::lazy_select(
             some,
@@ -586,6 +590,9 @@ mod tests {
         assert_eq!(r.0.0[1], 2.0);
         assert_eq!(r.1.0[0], 7);
         assert_eq!(r.1.0[5], 9);
+        // An update with one lane set takes all of `then` (the other lanes' by its contract).
+        let r = F32x16::lazy_update(some, || F32x16::ramp(10.0), F32x16::splat(2.0));
+        assert_eq!(r, F32x16::ramp(10.0));
     }
 
     struct Sum;

@@ -88,6 +88,15 @@ pub trait Real:
     /// result.
     fn lazy_select<B: Bundle<Self>>(m: Self::M, then: impl FnOnce() -> B, otherwise: B) -> B;
 
+    /// `then()` where `m` is set, for a `then` that gives `otherwise` in every lane where `m`
+    /// is not: [`Real::lazy_select`] without its choice lane by lane, which SIMD lanes skip
+    /// (they take all of `then()` when any lane's mask is set). An update that only some
+    /// lanes need, such as inserting a candidate that cannot enter the other lanes' best.
+    #[inline(always)]
+    fn lazy_update<B: Bundle<Self>>(m: Self::M, then: impl FnOnce() -> B, otherwise: B) -> B {
+        Self::lazy_select(m, then, otherwise)
+    }
+
     /// Runs `routine`, a large piece of work over `Self` that several kernels call: inline for
     /// scalar and recorded values; for SIMD lanes as a call, the routine compiled once per
     /// instruction set in `H`'s codegen unit (see [`Dispatcher`](crate::Dispatcher); the

@@ -575,18 +575,116 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     let Some(unsure) = unsure(plan, metric, jitter, local, &best) else {
         return best;
     };
+    let search = RingSearch { plan, metric, jitter, local, best, ring };
     R::lazy_select(
         unsure,
+        // Out of line: inlined, the ring's loop made LLVM keep more of the base search's values
+        // on the stack, and the 3^d search (whose plan has no ring) took 1.25x as long in 3D F4.
         #[inline(always)]
-        || {
-            let mut wide = best;
-            for o in plan.ring_offsets::<D>() {
-                insert(&mut wide, ring(o));
-            }
-            wide
-        },
+        || R::out_of_line::<RingSearches, _>(search),
         best,
     )
+}
+
+/// The exact search's ring for the `K` best `best` of the base block at the sample at `local`,
+/// as [`settle`] hands it to [`Real::out_of_line`], with the ring's candidates from `ring`.
+struct RingSearch<'a, R: Real, const D: usize, const K: usize, F> {
+    plan: &'a Plan,
+    metric: Metric,
+    jitter: R,
+    local: Tuple<R, D>,
+    best: [Candidate<R>; K],
+    ring: F,
+}
+
+/// The home of the exact search's ring searches (see [`worley_shade::homes!`]).
+struct RingSearches;
+
+worley_shade::homes! { ring_searches => RingSearches }
+
+impl<R: Real, const D: usize, const K: usize, F> worley_shade::LaneKernel for RingSearch<'_, R, D, K, F>
+where
+    F: Fn([i32; D]) -> Candidate<R>,
+{
+    type Output = [Candidate<R>; K];
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        let reach = Reach::new(self.jitter, self.local);
+        let mut wide = self.best;
+        // The metric matched where keys are made, as in [`base_candidates`]: chosen once out
+        // here, the loop was compiled once per metric, and an unoptimised build of the materials
+        // ran out of a rayon thread's stack.
+        let metric = self.metric;
+        for o in self.plan.ring_offsets::<D>() {
+            // A cell whose point cannot come below the `K`-th key would leave the best as they
+            // are ([`insert`] puts a candidate behind every key not above its own): its point
+            // is not made. (The `K`-th key only falls along the ring. The lanes that are sure
+            // take the base block's best, whatever this gives them.)
+            let within = reach.least_key(metric, o).lt(wide[K - 1].key);
+            wide = R::lazy_update(
+                within,
+                #[inline(always)]
+                || {
+                    let mut w = wide;
+                    insert(&mut w, (self.ring)(o));
+                    w
+                },
+                wide,
+            );
+        }
+        wide
+    }
+}
+
+/// What bounds the keys of the exact search's ring cells' points from one sample
+/// ([`Reach::least_key`]), a few operations a cell, so that the ring's search makes only the
+/// points that can enter the best.
+#[derive(Clone, Copy)]
+struct Reach<R: Real, const D: usize> {
+    /// How far a point keeps from its cell's borders: `(1 - jitter) / 2`.
+    h: R,
+    /// The sample's offset in its cell.
+    local: Tuple<R, D>,
+}
+
+/// The share of its bound that [`Reach::least_key`] gives up, for the rounding of keys and of
+/// `pow`: the keys of ring cells are at least 1, their rounding errors some `1e-7`.
+const REACH_SLACK: f32 = 1.0 - 1.0 / 1024.0;
+
+impl<R: Real, const D: usize> Reach<R, D> {
+    /// The reach of the sample at `local` in its cell, with points jittered by `jitter`.
+    #[inline(always)]
+    fn new(jitter: R, local: Tuple<R, D>) -> Self {
+        Reach { h: (R::one() - jitter) * 0.5, local }
+    }
+
+    /// A lower bound on the key, in `metric`, of the point of the cell at offset `o` (outside
+    /// the base block) from the sample's cell. That point lies in the box `o + [h, 1 - h]^D`
+    /// ([`outside_key`]); along each axis the gap from the sample at `l` to it is
+    /// `o + h - l` for a cell above, `l - (o + 1 - h)` for one below, and for one level with
+    /// the sample's cell the gap to its own box (0 inside it). For Minkowski the Chebyshev key
+    /// raised to `p`, as in [`outside_key`].
+    #[inline(always)]
+    fn least_key(&self, metric: Metric, o: [i32; D]) -> R {
+        let h = self.h;
+        let gaps: Tuple<R, D> = Tuple::from_fn(
+            #[inline(always)]
+            |a| {
+                let l = self.local.0[a];
+                let o = o[a];
+                match o.signum() {
+                    1 => h - l + o as f32,
+                    -1 => l + h - (o + 1) as f32,
+                    _ => (h - l).max(l - (R::one() - h)).max(R::zero()),
+                }
+            },
+        );
+        let key = match metric {
+            Metric::Minkowski(p) => Metric::Chebyshev.key(gaps).pow(R::splat(p)),
+            other => other.key(gaps),
+        };
+        key * REACH_SLACK
+    }
 }
 
 /// The lanes whose `K` best `best` of the base block an exact plan's wider search must settle:
@@ -696,5 +794,83 @@ mod tests {
         check::<2, 9>();
         check::<3, 27>();
         check::<4, 81>();
+    }
+
+    /// Every ring cell's point has a key no smaller than [`Reach::least_key`] gives it, for
+    /// samples anywhere in their cell (its borders too), in every metric, at every jitter up to
+    /// the plan's, with points still and moving: the ring's search skips no point it needs.
+    #[test]
+    fn ring_points_lie_beyond_their_reach() {
+        use std::num::Wrapping;
+
+        use crate::exact::Search;
+
+        fn check<const D: usize>(samples: usize) {
+            let metrics = [
+                Metric::Euclidean,
+                Metric::SquaredEuclidean,
+                Metric::Manhattan,
+                Metric::Chebyshev,
+                Metric::Minkowski(1.5),
+                Metric::Minkowski(3.0),
+            ];
+            let mut state = 0x9e37_79b9_u32;
+            let mut next = move || {
+                state ^= state << 13;
+                state ^= state >> 17;
+                state ^= state << 5;
+                state
+            };
+            let edges = [0.0, 0.5, 1.0 - f32::EPSILON / 2.0];
+            for metric in metrics {
+                let plan = Plan::new(D, 4, metric, Search::Exact, false, 1.0);
+                assert!(plan.ring_cells() > 0, "{D}D F4 at full jitter searches a ring");
+                for jitter in [1.0, 0.6, 0.2] {
+                    for motion in [None, Some(Motion::at(0.3, 0.5))] {
+                        let lat = Lattice::<f32, D> {
+                            jitter,
+                            seed: Tuple::from_fn(|i| Wrapping(i as u32 * 7919)),
+                            period: Tuple::from_fn(|_| 1.0),
+                            motion,
+                        };
+                        for s in 0..samples {
+                            let cell = Tuple::from_fn(|_| Wrapping(next() % 1000));
+                            let local = Tuple::from_fn(|_| match s % 4 {
+                                0 => edges[next() as usize % edges.len()],
+                                _ => (next() >> 8) as f32 / (1 << 24) as f32,
+                            });
+                            let reach = Reach::new(jitter, local);
+                            for o in plan.ring_offsets::<D>() {
+                                let (key, _) = feature_at(&plan, &lat, cell, local, o);
+                                let least = reach.least_key(metric, o);
+                                assert!(
+                                    key >= least,
+                                    "{D}D {metric:?} jitter {jitter}: cell {o:?} from {local:?} has key {key}, below its reach {least}"
+                                );
+                                // And no looser than the slack: the gap to the cell's box is
+                                // the largest of the gaps to its two ends and 0.
+                                let h = (1.0 - jitter) / 2.0;
+                                let gaps: Tuple<f32, D> = Tuple::from_fn(|a| {
+                                    let (lo, hi) = (o[a] as f32 + h, (o[a] + 1) as f32 - h);
+                                    (lo - local.0[a]).max(local.0[a] - hi).max(0.0)
+                                });
+                                let bound = match metric {
+                                    Metric::Minkowski(p) => Metric::Chebyshev.key(gaps).powf(p),
+                                    other => other.key(gaps),
+                                };
+                                assert!(
+                                    (least - bound * REACH_SLACK).abs() <= 1e-5 * bound,
+                                    "{D}D {metric:?}: cell {o:?} from {local:?} has reach {least}, not {bound} less the slack"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        check::<1>(4000);
+        check::<2>(2000);
+        check::<3>(400);
+        check::<4>(40);
     }
 }

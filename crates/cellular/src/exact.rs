@@ -30,6 +30,10 @@
 //! search is exact as it stands and no second look is recorded; otherwise the samples that fail
 //! the per-sample test look at the ring of cells between the base block and radius `R`, in a
 //! lazy region.
+//!
+//! **In the ring.** The ring's cells are visited nearest first, and a cell whose box is
+//! farther than the `k`-th key found so far (the same bound, for one cell's box) is skipped:
+//! its point could not enter the best, so skipping it keeps every bit.
 
 use crate::metric::Metric;
 
@@ -87,7 +91,7 @@ impl Plan {
         };
         let (b, e) = (base_radius as i32, exact_radius as i32);
         let w = (2 * e + 1) as usize;
-        let ring = (0..w.pow(dims as u32))
+        let mut ring = (0..w.pow(dims as u32))
             .map(|n| {
                 let mut rest = n;
                 let mut o = [0i32; 4];
@@ -98,7 +102,9 @@ impl Plan {
                 o
             })
             .filter(|o| o.iter().any(|c| c.abs() > b))
-            .collect();
+            .collect::<Vec<_>>();
+        // Nearest cells first, so the `k`-th key falls early and the farther cells are skipped.
+        ring.sort_by_key(|o: &[i32; 4]| o.iter().map(|c| (c.abs() - b).max(0).pow(2)).sum::<i32>());
         Plan {
             metric,
             periodic,

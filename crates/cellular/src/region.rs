@@ -128,9 +128,17 @@ pub(crate) fn from_tables(dims: usize, k: usize, spacing: f32) -> bool {
 /// against 66; 3D F4 188 against 77, 74 against 99. 2D F2 at 8 (11 against 8.0; at 4, 11
 /// against 15). In 1D, where tables were made until session 35, the per-point path was faster
 /// at every spacing measured, 64 samples a cell included (F1 2.2 against 6.3, F2 5.4 against
-/// 7.0), once renders that take it stopped cutting their row into chunks.
+/// 7.0), once renders that take it stopped cutting their row into chunks. Since session 37 the
+/// per-point search skips the ring cells out of a lane's reach too, out of line, and F4 moved
+/// (the same way, best of 4, per point against tables): 2D F4 at 4 samples a cell 31 against
+/// 43, at 8 30 against 25; 3D F4 at 4 68-71 against 130-134, at 8 63-67 against 76-82, at 16
+/// 57-59 against 45-53. (F3 was not measured again.)
 const fn table_samples(d: usize, k: usize) -> f32 {
-    if d == 2 && k == 2 { 8.0 } else { 4.0 }
+    match (d, k) {
+        (2, 2 | 4) => 8.0,
+        (3, 4) => 16.0,
+        _ => 4.0,
+    }
 }
 
 /// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a
@@ -709,8 +717,9 @@ impl<const D: usize, const N: usize> Table<D, N> {
 
     /// `best` with the exact search's ring inserted for a chunk in cell `at` of the row whose
     /// lanes lie at `local0`, between `span.0` and `span.1`, along axis 0: in the lanes
-    /// `unsure`, every ring cell's candidate inserted in ring order, as the per-point search
-    /// does ([`settle`](crate::basis::settle)), with the table's points. A ring cell whose
+    /// `unsure`, every ring cell's candidate inserted in ring order, with the per-point
+    /// search's bits ([`settle`](crate::basis::settle), which skips the cells whose boxes lie
+    /// beyond a lane's `K`-th key), from the table's points. A ring cell whose
     /// least key over the span ([`Table::least_key`]) exceeds the largest `K`-th key of those
     /// lanes is skipped: the `K`-th key only falls as candidates go in, and [`insert`] leaves
     /// the best as they are for a candidate whose key is above it, so every unsure lane gets
@@ -741,8 +750,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
 
     /// `best` with every cell of the exact search's ring inserted in ring order, for a chunk in
     /// cell `at` of the row at `local` along the other axes, whose lanes lie at `local0` along
-    /// axis 0: the per-point search's ring ([`settle`](crate::basis::settle)) with the table's
-    /// points, each cell's key share along the other axes computed here
+    /// axis 0: the per-point search's ring ([`settle`](crate::basis::settle)), all of it, with
+    /// the table's points, each cell's key share along the other axes computed here
     /// ([`Table::ring_rest`]), not read from the table.
     #[inline(always)]
     fn ring_all<const K: usize>(

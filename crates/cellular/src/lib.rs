@@ -60,52 +60,52 @@
 //! every sample hashes its own cells as a shader does. Measured on a 2-core AMD EPYC (Zen 3) VM
 //! with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as the bench's docs describe,
 //! so that runs repeat), ns per sample (lower is better), every figure from one run of the
-//! whole bench (session 36). Machines differ between sessions: compare the columns, not these
+//! whole bench (session 37). Machines differ between sessions: compare the columns, not these
 //! figures with older ones.
 //!
 //! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.58 | 1.73 | 7.24 | 0.77 | 4.79 | 79.6 | 48.5 |
-//! | 2D F2, 1024^2 (a) | 4.63 | 5.15 | 11.2 | 2.21 | 6.03 | - | 43.7 |
-//! | 3D F1, 128^3 | 3.69 | 4.88 | 24.3 | 2.21 | 15.7 | 135 | 118 |
-//! | 3D F2, 128^3 (a) | 7.20 | 9.25 | 34.9 | 4.18 | 22.4 | - | 131 |
+//! | 2D F1, 1024^2 | 1.21 | 1.65 | 7.57 | 0.66 | 4.40 | 70.8 | 68.2 |
+//! | 2D F2, 1024^2 | 3.26 | 3.79 | 8.17 | 1.76 | 5.80 | - | 41.3 |
+//! | 3D F1, 128^3 | 3.59 | 4.65 | 24.6 | 1.91 | 15.6 | 132 | 117 |
+//! | 3D F2, 128^3 | 6.00 | 8.15 | 33.0 | 3.16 | 18.6 | - | 120 |
 //!
 //! Each line's whole measurement runs inside its rayon pool, as a render loop on a pool's
 //! thread would (entering a pool from outside wakes its thread once per call: 0.1 to 0.3 ms
-//! when measured in session 21). As ratios, one thread against one thread: 2D F1 at 3.0x the
-//! speed of simdnoise, 50x that of noise-rs and 31x that of fastnoise-lite; 3D F1 at 4.3x
-//! simdnoise, 37x noise-rs and 32x fastnoise-lite; 2D F2 at 1.30x simdnoise; 3D F2 at 3.1x
-//! simdnoise and 18x fastnoise-lite. (simdnoise keeps its points on circles, needs no exact
-//! search and returns squared distances and no ids.) The tables make rendering 2.4x (2D F2) to
-//! 6.6x (3D F1) as fast as the per-point path, whose cells share the affine part of their
-//! hashes (the `hash` module's `Near`); their selection networks run streamed
-//! ([`network::Selection::streamed`]), which keeps the best candidates in registers, and they
-//! pick the metric once per row. The per-point path runs at 0.54x (2D F2) to 0.66x (2D F1)
-//! simdnoise's speed here, where each 16-lane value takes two 8-lane registers. The speed
-//! goals this crate was built to are stated for an AVX-512 machine; there (session 22, older
-//! code, another VM) the per-point path ran at 0.68x to 0.82x simdnoise's speed, 5.35 ns a 2D
-//! F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns. The exact search
-//! costs 1.10x (2D F1) to 1.32x (3D F1) the `3^d` search. For F3 and F4 at full jitter nearly
-//! every chunk is unsure of some lane and searches the ring around the base block (98 cells in
-//! 3D); such a chunk skips the ring cells whose least key over its lanes exceeds the largest
-//! `k`-th key of its unsure lanes, and the exact F4 render took 1.45x the instructions of the
-//! `3^d` one in 3D (4.05x before the skipping) and 2.0x in 2D (4.12x before; callgrind, AVX2,
-//! 128^3 and 1024^2 at 1/16 cell, session 29). Two threads gave 2.05x one on 2D F1, 2.10x on 2D
-//! F2, 1.67x on 3D F1 and 1.72x on 3D F2; the `render_into` lines 2.02x to 2.38x in 2D, 1.80x
-//! and 2.06x in 3D. On this VM such figures move by 10-60% from run to run. Without the fixed
-//! threshold, a render that allocates its output afresh can spend much of its time in page
-//! faults, depending on the allocator's state; `Noise::render_into` reuses a `Field`'s
-//! buffers, as an animation would, and runs at about the speeds above (within this VM's noise
-//! of them) with or without the fixed threshold.
+//! when measured in session 21). As ratios, one thread against one thread: 2D F1 at 3.6x the
+//! speed of simdnoise, 58x that of noise-rs and 56x that of fastnoise-lite; 3D F1 at 4.3x
+//! simdnoise, 37x noise-rs and 33x fastnoise-lite; 2D F2 at 1.78x simdnoise and 13x
+//! fastnoise-lite; 3D F2 at 3.1x simdnoise and 20x fastnoise-lite. (simdnoise keeps its points
+//! on circles, needs no exact search and returns squared distances and no ids.) The tables
+//! make rendering 2.5x (2D F2) to 6.8x (3D F1) as fast as the per-point path, whose cells
+//! share the affine part of their hashes (the `hash` module's `Near`); their selection
+//! networks run streamed ([`network::Selection::streamed`]), which keeps the best candidates
+//! in registers, and they pick the metric once per row. The per-point path runs at 0.56x (3D
+//! F2) to 0.71x (2D F2) simdnoise's speed here, where each 16-lane value takes two 8-lane
+//! registers. The speed goals this crate was built to are stated for an AVX-512 machine; there
+//! (session 22, older code, another VM) the per-point path ran at 0.68x to 0.82x simdnoise's
+//! speed, 5.35 ns a 2D F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns.
+//! The exact search costs 1.16x (2D F2) to 1.36x (2D F1, 3D F2) the `3^d` search. For F3 and
+//! F4 at full jitter nearly every chunk is unsure of some lane and searches the ring around
+//! the base block (98 cells in 3D); such a chunk skips the ring cells whose least key over its
+//! lanes exceeds the largest `k`-th key of its unsure lanes, and the exact F4 render took 1.45x
+//! the instructions of the `3^d` one in 3D (4.05x before the skipping) and 2.0x in 2D (4.12x
+//! before; callgrind, AVX2, 128^3 and 1024^2 at 1/16 cell, session 29). Two threads gave 1.85x
+//! one on 2D F1 and F2, 1.88x on 3D F1 and 1.90x on 3D F2; the exact and `render_into` lines
+//! 1.77x to 2.24x. On this VM such figures move by 10-60% from run to run (session 36's run
+//! of the same 2D F1 line gave 1.58 ns). Without the fixed threshold, a render that allocates
+//! its output afresh can spend much of its time in page faults, depending on the allocator's
+//! state; `Noise::render_into` reuses a `Field`'s buffers, as an animation would, and runs at
+//! about the speeds above (within this VM's noise of them) with or without the fixed
+//! threshold.
 //!
-//! (a): in this run the F2 kernels inserted candidates by shifting them in
-//! ([`network::insert`]), which session 36 then took back for `k` of 1 and 2 after a scratch
-//! binary showed it slower there: an exact 2D F2 render from tables, one thread, took 5.1 ns a
-//! sample so against 4.1 with the comparators (the same bits). For `k` of 3 and 4, where LLVM
-//! compiled the comparators' in-place selects to AVX2 masked stores, microcoded on AMD's Zen,
-//! shifting stays: with the same bits, exact renders of 2D F3 from tables at 16 samples a cell
-//! went from 31.1 to 10.0 ns a sample, and of 3D F4 at 8 from 124 to 48.5 ns (one thread,
-//! session 35; the README has the table).
+//! [`network::insert`] runs comparator after comparator for `k` of 1 and 2, and for `k` of 3
+//! and 4 chooses each slot from comparisons with the new candidate, all independent: LLVM
+//! compiled the comparators' in-place selects there to AVX2 masked stores, microcoded on AMD's
+//! Zen. With the same bits, exact renders of 2D F3 from tables at 16 samples a cell went from
+//! 31.1 to 10.0 ns a sample, and of 3D F4 at 8 from 124 to 48.5 ns (one thread, session 35;
+//! the README has the table); shifting for F2 too had made an exact 2D F2 render from tables
+//! take 5.1 ns a sample against 4.1 (session 36).
 //!
 //! ## Features
 //!

@@ -379,8 +379,7 @@ pub fn feature_at<R: Real, const D: usize>(
 /// every other axis' share is 0, the bound is the same.
 #[inline(always)]
 fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<R, D>, r: f32) -> R {
-    let h = (R::one() - jitter) * 0.5;
-    let zero = R::zero();
+    let h = border_margin(jitter);
     // The metric chosen once, each axis' share of the key computed once (inside the block:
     // the distance to its nearest box; across: to the nearest box beyond the block), and each
     // offset's shares picked by constant indices. A rolled loop over the axes that built each
@@ -395,7 +394,7 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
             };
             let inside: Tuple<R, D> = local.map(
                 #[inline(always)]
-                |l| metric.share((h - l).max(l - (R::one() - h)).max(zero)),
+                |l| metric.share(own_box_gap(h, l)),
             );
             let across: Tuple<R, D> = local.map(
                 #[inline(always)]
@@ -418,6 +417,20 @@ fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<
             }
         },
     )
+}
+
+/// How far a feature point keeps from its cell's borders along each axis, `(1 - jitter) / 2`:
+/// the point lies in `[h, 1 - h]` of its cell.
+#[inline(always)]
+fn border_margin<R: Real>(jitter: R) -> R {
+    (R::one() - jitter) * 0.5
+}
+
+/// The gap along one axis from a sample at `l` in its cell to the span `[h, 1 - h]` that the
+/// points of the cells level with it lie in (0 inside it).
+#[inline(always)]
+fn own_box_gap<R: Real>(h: R, l: R) -> R {
+    (h - l).max(l - (R::one() - h)).max(R::zero())
 }
 
 /// The `K` nearest feature points to the sample at `local` in `cell`, nearest first.
@@ -575,7 +588,7 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     let Some(unsure) = unsure(plan, metric, jitter, local, &best) else {
         return best;
     };
-    let search = RingSearch { plan, metric, jitter, local, best, ring };
+    let search = RingSearch { plan, jitter, local, best, ring };
     R::lazy_select(
         unsure,
         // Out of line: inlined, the ring's loop made LLVM keep more of the base search's values
@@ -590,7 +603,6 @@ pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
 /// as [`settle`] hands it to [`Real::out_of_line`], with the ring's candidates from `ring`.
 struct RingSearch<'a, R: Real, const D: usize, const K: usize, F> {
     plan: &'a Plan,
-    metric: Metric,
     jitter: R,
     local: Tuple<R, D>,
     best: [Candidate<R>; K],
@@ -614,7 +626,7 @@ where
         // The metric matched where keys are made, as in [`base_candidates`]: chosen once out
         // here, the loop was compiled once per metric, and an unoptimised build of the materials
         // ran out of a rayon thread's stack.
-        let metric = self.metric;
+        let metric = self.plan.metric;
         for o in self.plan.ring_offsets::<D>() {
             // A cell whose point cannot come below the `K`-th key would leave the best as they
             // are ([`insert`] puts a candidate behind every key not above its own): its point
@@ -655,7 +667,7 @@ impl<R: Real, const D: usize> Reach<R, D> {
     /// The reach of the sample at `local` in its cell, with points jittered by `jitter`.
     #[inline(always)]
     fn new(jitter: R, local: Tuple<R, D>) -> Self {
-        Reach { h: (R::one() - jitter) * 0.5, local }
+        Reach { h: border_margin(jitter), local }
     }
 
     /// A lower bound on the key, in `metric`, of the point of the cell at offset `o` (outside
@@ -675,7 +687,7 @@ impl<R: Real, const D: usize> Reach<R, D> {
                 match o.signum() {
                     1 => h - l + o as f32,
                     -1 => l + h - (o + 1) as f32,
-                    _ => (h - l).max(l - (R::one() - h)).max(R::zero()),
+                    _ => own_box_gap(h, l),
                 }
             },
         );

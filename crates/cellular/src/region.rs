@@ -132,10 +132,12 @@ pub(crate) fn from_tables(dims: usize, k: usize, spacing: f32) -> bool {
 /// per-point search skips the ring cells out of a lane's reach too, out of line, and F4 moved
 /// (the same way, best of 4, per point against tables): 2D F4 at 4 samples a cell 31 against
 /// 43, at 8 30 against 25; 3D F4 at 4 68-71 against 130-134, at 8 63-67 against 76-82, at 16
-/// 57-59 against 45-53. (F3 was not measured again.)
+/// 57-59 against 45-53. F3 moved too (session 38, best of 3 runs of 4): 2D F3 at 4 samples a
+/// cell 18 against 26, at 8 17 against 15; 3D F3 at 4 49 against 70, at 8 45 against 40; 3D F2
+/// stayed (at 4, 34 against 26).
 const fn table_samples(d: usize, k: usize) -> f32 {
     match (d, k) {
-        (2, 2 | 4) => 8.0,
+        (2, 2..=4) | (3, 3) => 8.0,
         (3, 4) => 16.0,
         _ => 4.0,
     }

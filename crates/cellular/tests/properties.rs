@@ -162,9 +162,10 @@ fn renders_agree_with_the_per_point_path_and_across_thread_counts() {
     ];
     // Spacings whose chunks of 16 samples stay in one cell (1/16 from a cell border), cross one
     // border, or span several: cells of 16 samples or more (16 the fewest where 3D F4 renders
-    // from tables), of 8 (the fewest where 2D F2 and F4 do), of 5.8, of exactly 4 (the fewest
-    // where the other 2D and 3D shapes do), of 3.3, of 1.7 and of less than one (the per-point
-    // path everywhere, as in 1D and 4D at every spacing). Every shape sees each of them.
+    // from tables), of 8 (the fewest where 2D F2 to F4 and 3D F3 do), of 5.8, of exactly 4 (the
+    // fewest where the other 2D and 3D shapes do), of 3.3, of 1.7 and of less than one (the
+    // per-point path everywhere, as in 1D and 4D at every spacing). Every shape sees each of
+    // them.
     let spacings = [1.0 / 16.0, 0.0371, 1.0 / 17.0, 1.0 / 8.0, 0.173, 0.25, 0.3, 0.6, 1.3];
     let mut rng = worley_cellular::oracle::Rng(5);
     for dims in 1..=4 {

@@ -14,6 +14,8 @@ mod commands;
 use worley_cli::args;
 
 fn main() -> ExitCode {
+    // SAFETY: first thing in `main`, before any other thread starts.
+    unsafe { worley_gpu::set_runtime_dir_if_missing() };
     let cli = args::Cli::parse();
     match commands::run(cli) {
         Ok(()) => ExitCode::SUCCESS,

@@ -91,6 +91,27 @@ fn render_writes_the_cpu_image_with_presets_and_sets_applied() {
     }
 }
 
+/// Without a valid `XDG_RUNTIME_DIR` (a headless machine's usual state), Mesa's Vulkan drivers,
+/// where installed (lavapipe in CI), print an error on every start unless the binary sets it.
+#[test]
+fn a_headless_render_prints_nothing_with_quiet_and_no_valid_runtime_dir() {
+    let out = scratch("headless").join("c.png");
+    let args = ["render", "cells", "-o", s(&out), "--size", "16x16", "--backend", "auto", "--quiet"];
+    // Unset, and set to what libwayland calls invalid (not an absolute path).
+    for runtime_dir in [None, Some("")] {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_worley"));
+        match runtime_dir {
+            None => cmd.env_remove("XDG_RUNTIME_DIR"),
+            Some(d) => cmd.env("XDG_RUNTIME_DIR", d),
+        };
+        let run = cmd.args(args).output().expect("the binary runs");
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(stderr.is_empty(), "--quiet prints nothing with XDG_RUNTIME_DIR {runtime_dir:?}: {stderr}");
+        assert_eq!(png_rgb(&out).0, 16);
+    }
+}
+
 #[test]
 fn animate_writes_looping_apng_gif_and_numbered_frames() {
     let dir = scratch("animate");

@@ -17,6 +17,8 @@ fn best(runs: usize, mut f: impl FnMut() -> f64) -> f64 {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // SAFETY: first thing in `main`, before any other thread starts.
+    unsafe { worley_gpu::set_runtime_dir_if_missing() };
     let sizes: Vec<u32> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
     let sizes = if sizes.is_empty() { vec![512, 2048] } else { sizes };
     let gpu = match Gpu::new() {

@@ -9,6 +9,10 @@
 //! device's buffer limits, and reads the result back. Timings come from GPU timestamps where
 //! the adapter has them, from the wall clock otherwise.
 //!
+//! On a headless Linux machine, where `XDG_RUNTIME_DIR` is often not set, Mesa's Vulkan
+//! drivers print an error on every start; the workspace's binaries that open a GPU call
+//! [`set_runtime_dir_if_missing`] first thing, which points it at a private folder.
+//!
 //! The output is the layout `worley_shade::Evaluator::run_grid` gives on the CPU: 32-bit words,
 //! all output components of a sample, sample after sample.
 //!
@@ -47,10 +51,12 @@
 mod canvas;
 mod device;
 mod kernel;
+mod runtime_dir;
 
 pub use canvas::{CANVAS_FORMAT, Canvas, Encoding};
 pub use device::{AdapterSummary, Gpu, GpuError, test_gpu};
 pub use kernel::{Kernel, Rendered};
+pub use runtime_dir::set_runtime_dir_if_missing;
 /// The wgpu this crate is built on, for code that shares its device.
 pub use wgpu;
 

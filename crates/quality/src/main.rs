@@ -38,6 +38,8 @@ struct Sizes {
 }
 
 fn main() -> anyhow::Result<()> {
+    // SAFETY: first thing in `main`, before any other thread starts.
+    unsafe { worley_gpu::set_runtime_dir_if_missing() };
     const USAGE: &str = "usage: worley-quality [OUT] [--quick] | worley-quality [OUT] --dieharder [--all] [--jobs N]  (OUT defaults to docs/quality)";
     let (mut quick, mut run_dieharder, mut all, mut jobs, mut out) =
         (false, false, false, None, PathBuf::from("docs/quality"));

@@ -8,6 +8,8 @@ use worley_gpu::Gpu;
 use worley_viewer::{Options, Outcome, Viewer, native_options};
 
 fn main() -> ExitCode {
+    // SAFETY: first thing in `main`, before any other thread starts.
+    unsafe { worley_gpu::set_runtime_dir_if_missing() };
     match run(&Options::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

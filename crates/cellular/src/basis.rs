@@ -816,6 +816,7 @@ mod tests {
         use std::num::Wrapping;
 
         use crate::exact::Search;
+        use crate::oracle::Rng;
 
         fn check<const D: usize>(samples: usize) {
             let metrics = [
@@ -826,13 +827,7 @@ mod tests {
                 Metric::Minkowski(1.5),
                 Metric::Minkowski(3.0),
             ];
-            let mut state = 0x9e37_79b9_u32;
-            let mut next = move || {
-                state ^= state << 13;
-                state ^= state >> 17;
-                state ^= state << 5;
-                state
-            };
+            let mut rng = Rng(0x9e37_79b9);
             let edges = [0.0, 0.5, 1.0 - f32::EPSILON / 2.0];
             for metric in metrics {
                 let plan = Plan::new(D, 4, metric, Search::Exact, false, 1.0);
@@ -846,10 +841,10 @@ mod tests {
                             motion,
                         };
                         for s in 0..samples {
-                            let cell = Tuple::from_fn(|_| Wrapping(next() % 1000));
+                            let cell = Tuple::from_fn(|_| Wrapping(rng.cell() as u32));
                             let local = Tuple::from_fn(|_| match s % 4 {
-                                0 => edges[next() as usize % edges.len()],
-                                _ => (next() >> 8) as f32 / (1 << 24) as f32,
+                                0 => edges[rng.bits() as usize % edges.len()],
+                                _ => rng.unit(),
                             });
                             let reach = Reach::new(jitter, local);
                             for o in plan.ring_offsets::<D>() {

@@ -249,7 +249,18 @@ fn view_runs_the_viewer_or_says_how_to_get_it() {
     let dir = scratch("view");
     let alone = dir.join("worley");
     std::fs::copy(env!("CARGO_BIN_EXE_worley"), &alone).unwrap();
-    let out = Command::new(&alone).args(["view"]).env("PATH", "").output().unwrap();
+    // Until every child forked meanwhile by another test's thread has exec'd, it holds the
+    // copy's file open for writing, and running the copy fails with "Text file busy".
+    let mut tries = 0;
+    let out = loop {
+        match Command::new(&alone).args(["view"]).env("PATH", "").output() {
+            Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy && tries < 100 => {
+                tries += 1;
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+            run => break run.unwrap(),
+        }
+    };
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(

@@ -11,7 +11,7 @@
 //! a chunk needs them. The base block's points and ids are gathered into one record per cell when
 //! a table is made, so that a chunk finds them all in one place; its key shares, which change
 //! from row to row, are read from the table's lines in 2D, a run of consecutive entries
-//! per line of the block ([`Table::base_rest`]), and gathered into records per row in 3D (see
+//! per line of the block ([`Table::base_row`]), and gathered into records per row in 3D (see
 //! [`Table::BY_LINE`]). In 3D a chunk visits only the candidates that can be among the `k`
 //! nearest to one of its lanes ([`Table::contenders`], found for all of a row's chunks before
 //! they are searched). Every row of a region is cut into the same chunks, so the chunks' cells
@@ -217,7 +217,7 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for PointBand<'_
             for i in (0..n).step_by(LANES) {
                 let (c, l) = chunk::<D>((band.x0, band.spacing), place, band.first + i);
                 let found = nearest_ids::<F32x16, D, N, K>(band.noise.plan(), &lat, c, l);
-                store(&found, i, (n - i).min(LANES), distances, ids);
+                store(found, (i, (n - i).min(LANES), false), distances, ids);
             }
         }
     }
@@ -271,6 +271,7 @@ where
                 #[inline(always)]
                 |metric| {
                     let mut pending = 0;
+                    let base = table.base_row();
                     // Every chunk's candidates chosen before any chunk is searched. Chosen in
                     // the chunk loop, each chunk's search waited on its bound, its tests and
                     // then its candidates' loads, and the chunks hardly overlapped: 3D F1 and F2
@@ -283,7 +284,8 @@ where
                     for (chunk, part) in band.chunks.iter().enumerate() {
                         let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
                         let visits = if Table::<D, N>::PRUNES { among[chunk] } else { 0 };
-                        let (best, lanes) = table.base_nearest::<K>(plan, metric, &lat, (c, l), visits);
+                        let (best, lanes) =
+                            table.base_nearest::<K>(plan, metric, &lat, (c, l), visits, &base);
                         let best = match lanes {
                             Some(lanes) if !Self::DEFERS_RING => F32x16::lazy_select(
                                 lanes,
@@ -305,7 +307,7 @@ where
                             }
                             _ => best,
                         };
-                        store(&distances_ids(metric, &best), part.start, part.len, distances, ids);
+                        store(distances_ids(metric, &best), (part.start, part.len, true), distances, ids);
                     }
                     // The exact search's ring for the chunks that need it, after the row's
                     // chunks: a call in their loop made every chunk keep its values on the
@@ -314,7 +316,7 @@ where
                     for u in &deferred[..pending] {
                         let part = &band.chunks[u.chunk];
                         let best = table.settled::<K>(metric, part, u.best, u.lanes);
-                        store(&distances_ids(metric, &best), part.start, part.len, distances, ids);
+                        store(distances_ids(metric, &best), (part.start, part.len, false), distances, ids);
                     }
                 },
             );
@@ -382,24 +384,31 @@ pub(crate) fn row_chunks(x0: (i32, f32), spacing: f32, n: usize) -> Vec<CellChun
     chunks
 }
 
-/// Writes the first `m` lanes of `found` as samples `i..i + m`.
+/// Writes the first `m` lanes of `found` as samples `i..i + m`; for F1 with `ahead`, all 16
+/// where the row has room: the lanes past `m` are then written again by a later chunk of the
+/// row, and a chunk shorter than a vector is stored as whole vectors too.
 #[inline(always)]
 fn store<const K: usize>(
-    found: &[(F32x16, U32x16); K],
-    i: usize,
-    m: usize,
+    found: [(F32x16, U32x16); K],
+    (i, m, ahead): (usize, usize, bool),
     d: &mut [MaybeUninit<f32>],
     id: &mut [MaybeUninit<u32>],
 ) {
     if K == 1 {
-        let (dist, cell_id) = (&found[0].0.0, &found[0].1.0);
-        if m == LANES {
-            // A whole vector: fixed-size copies, which compile to one store each.
-            put(&mut d[i..i + LANES], dist);
-            put(&mut id[i..i + LANES], cell_id);
+        if m == LANES || (ahead && i + LANES <= d.len()) {
+            let (dist, cell_id) = found[0];
+            // A whole vector: stored from its registers. (Copied lane by lane, as a part is,
+            // it went through the stack first: 8 more instructions a chunk in 2D F1.) F2 and
+            // above write their lanes one by one, and write only the first `m`.
+            let d: &mut [MaybeUninit<f32>; LANES] =
+                (&mut d[i..i + LANES]).try_into().expect("a lane's worth");
+            *d = dist.0.map(MaybeUninit::new);
+            let id: &mut [MaybeUninit<u32>; LANES] =
+                (&mut id[i..i + LANES]).try_into().expect("a lane's worth");
+            *id = cell_id.0.map(MaybeUninit::new);
         } else {
-            put(&mut d[i..i + m], dist);
-            put(&mut id[i..i + m], cell_id);
+            let (dist, cell_id) = found[0];
+            store_part(&dist, &cell_id, i..i + m, d, id);
         }
         return;
     }
@@ -415,6 +424,21 @@ fn store<const K: usize>(
             id[k].write(c);
         }
     }
+}
+
+/// Writes the first lanes of an F1 chunk as `samples`, where [`store`] cannot write them all:
+/// out of line, so that the chunk loop keeps its whole vectors in registers.
+#[cold]
+#[inline(never)]
+fn store_part(
+    dist: &F32x16,
+    cell_id: &U32x16,
+    samples: std::ops::Range<usize>,
+    d: &mut [MaybeUninit<f32>],
+    id: &mut [MaybeUninit<u32>],
+) {
+    put(&mut d[samples.clone()], &dist.0);
+    put(&mut id[samples], &cell_id.0);
 }
 
 /// Writes `v` into `out`, as far as the shorter goes.
@@ -475,9 +499,9 @@ struct Table<const D: usize, const N: usize> {
 
 impl<const D: usize, const N: usize> Table<D, N> {
     /// Whether chunks read the base block's key shares from the table's lines
-    /// ([`Table::base_rest`]) rather than from records gathered per cell and row
+    /// ([`Table::base_row`]) rather than from records gathered per cell and row
     /// ([`Table::cell_rest`]): where LLVM writes a chunk's candidates out (the 9 of 2D),
-    /// reading the lines saves the gather and costs one bounds check per line. In 3D
+    /// reading the lines saves the gather, and costs a bounds check per chunk. In 3D
     /// it keeps the 27 in a loop, where the lines cost a division and a check per candidate:
     /// the 3D F1 kernel ran 1155 instructions a chunk with them (AVX2), 786 with records; 2D F1
     /// 216 with the lines, 238 with records.
@@ -612,34 +636,49 @@ impl<const D: usize, const N: usize> Table<D, N> {
         }
     }
 
-    /// The key shares along the other axes ([`Table::rest`]) of the base block's candidates
-    /// for a chunk in cell `at` of the row (from its first), line by line: the candidates of a
-    /// line of the block (`w` of them, the block's width along axis 0) are consecutive entries
-    /// of one line of the table, so candidate `n`'s share is entry `n % w` of run `n / w`. One
-    /// bounds check per line and chunk, where records gathered per cell took a copy per line,
-    /// row and cell. Empty where the shares are gathered ([`Table::BY_LINE`]).
+    /// What the row being rendered reads of the base block, per cell of the row, sliced once
+    /// per row so that a chunk's reads take one bounds check ([`BaseRow`]).
+    ///
+    /// Where chunks read the key shares along the other axes from the table's lines
+    /// ([`Table::BY_LINE`]), the candidates of a line of the block (`w` of them, the block's
+    /// width along axis 0) are consecutive entries of one line of the table, and line `l` of
+    /// the view starts at the entry of candidate `l * w` for a chunk in the row's first cell,
+    /// with as many entries as the row's cells reach (its cells and `w - 1` more). A check per
+    /// line and record took 34 of a 2D F1 chunk's 205 instructions (AVX2).
     #[inline(always)]
-    fn base_rest(&self, at: usize) -> [&[f32]; BASE_LINES] {
+    fn base_row(&self) -> BaseRow<'_, N> {
         let w = const { block_width(D, N) };
         const { assert!(!Self::BY_LINE || N / block_width(D, N) <= BASE_LINES, "the base block fits") };
-        array(
-            #[inline(always)]
-            |l| {
-                if !Self::BY_LINE || l >= N / w {
-                    return &[][..];
-                }
-                let first = self.id_at[l * w] + at;
-                &self.rest[first..first + w]
-            },
-        )
+        let cells = self.placed.len();
+        BaseRow {
+            placed: &self.placed,
+            ids: &self.cell_ids[..cells],
+            records: if Self::BY_LINE { &[] } else { &self.cell_rest[..cells] },
+            lines: array(
+                #[inline(always)]
+                |l| {
+                    if !Self::BY_LINE || l >= N / w {
+                        return &[][..];
+                    }
+                    let first = self.id_at[l * w];
+                    &self.rest[first..first + cells + w - 1]
+                },
+            ),
+        }
     }
 
-    /// The base block's key shares for a chunk in cell `at` of the row, as it reads them: the
-    /// lines ([`Table::base_rest`]) and the cell's record ([`Table::cell_rest`]), one of them
-    /// empty or zero ([`Table::BY_LINE`]).
+    /// The base block's key shares for a chunk in cell `at` of the row, as it reads them from
+    /// the row's view `row` ([`Table::base_row`]): the runs of its lines that hold them
+    /// (candidate `n`'s share is entry `n % w` of run `n / w`), or the cell's record, the
+    /// other empty or zero ([`Table::BY_LINE`]).
     #[inline(always)]
-    fn shares(&self, at: usize) -> ([&[f32]; BASE_LINES], &[f32; N]) {
-        (self.base_rest(at), if Self::BY_LINE { const { &[0.0; N] } } else { &self.cell_rest[at] })
+    fn shares<'a>(row: &BaseRow<'a, N>, at: usize) -> ([&'a [f32]; BASE_LINES], &'a [f32; N]) {
+        let w = const { block_width(D, N) };
+        let runs = array(
+            #[inline(always)]
+            |l| if Self::BY_LINE && l < N / w { &row.lines[l][at..at + w] } else { &[][..] },
+        );
+        (runs, if Self::BY_LINE { const { &[0.0; N] } } else { &row.records[at] })
     }
 
     /// Base-block candidate `n`'s share, from [`Table::shares`].
@@ -830,7 +869,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// result the exact search must settle ([`unsure`]; `None` where it has no ring): the
     /// per-point search's result where no lane is unsure, and [`Table::settled`] makes it so
     /// where some are. `metric` is the plan's, [chosen](Metric::chosen) by the caller once per
-    /// row.
+    /// row, and `row` the row's view of the base block ([`Table::base_row`]).
     #[inline(always)]
     fn base_nearest<const K: usize>(
         &self,
@@ -839,9 +878,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
         lat: &Lattice<F32x16, D>,
         (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
         among: u32,
+        row: &BaseRow<'_, N>,
     ) -> ([Candidate<F32x16>; K], Option<M32x16>) {
         let at = self.cell_at(cell.0[0].0[0]);
-        let (placed, ids, rest) = (&self.placed[at], &self.cell_ids[at], self.shares(at));
+        let (placed, ids, rest) = (&row.placed[at], &row.ids[at], Self::shares(row, at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let best: [Candidate<F32x16>; K] = if Self::PRUNES && Selection::<N, K>::STREAMS {
             Selection::<N, K>::streamed_among(
@@ -900,6 +940,21 @@ struct Unsure<const K: usize> {
     chunk: usize,
     best: [Candidate<F32x16>; K],
     lanes: M32x16,
+}
+
+/// A [`Table`]'s base block as the chunks of the row being rendered read it
+/// ([`Table::base_row`]): its records and lines, per cell of the row (from its first), all
+/// cut to the row's cells, so that one bounds check covers a chunk's reads of all of them.
+struct BaseRow<'a, const N: usize> {
+    /// [`Table::placed`].
+    placed: &'a [[f32; N]],
+    /// [`Table::cell_ids`].
+    ids: &'a [[u32; N]],
+    /// [`Table::cell_rest`] (empty where [`Table::BY_LINE`]).
+    records: &'a [[f32; N]],
+    /// The base block's lines of [`Table::rest`], where [`Table::BY_LINE`] (empty elsewhere):
+    /// line `l`, cell `at` of the row, candidate `l * w + i` at entry `at + i`.
+    lines: [&'a [f32]; BASE_LINES],
 }
 
 /// Where a cell of the exact search's ring lies in a [`Table`] for a chunk in the row's first
@@ -1075,8 +1130,9 @@ mod tests {
             let mut table = Table::<D, N>::new(radius, std::iter::empty(), (5, 40));
             table.rest = (0..table.rest.len()).map(|e| e as f32).collect();
             table.gather_rest();
+            let row = table.base_row();
             for at in 0..table.cell_ids.len() {
-                let shares = table.shares(at);
+                let shares = Table::<D, N>::shares(&row, at);
                 for n in 0..N {
                     let want = table.rest[table.id_at[n] + at];
                     assert_eq!(

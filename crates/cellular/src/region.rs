@@ -278,7 +278,12 @@ where
                     // renders took 12% and 7% longer so (AVX2), with 4% fewer instructions.
                     if Table::<D, N>::PRUNES {
                         for (among, part) in among.iter_mut().zip(band.chunks) {
-                            *among = table.contenders::<K>(metric, table.cell_at(part.cell), part.span);
+                            *among = Table::<D, N>::contenders::<K>(
+                                &base,
+                                metric,
+                                table.cell_at(part.cell),
+                                part.span,
+                            );
                         }
                     }
                     for (chunk, part) in band.chunks.iter().enumerate() {
@@ -703,9 +708,10 @@ impl<const D: usize, const N: usize> Table<D, N> {
     }
 
     /// The base block's candidates that can be among the `K` nearest to a lane of a chunk in
-    /// cell `at` of the row whose lanes lie in `span` along axis 0, as bits (candidate `n` at
-    /// bit `n`; all of them with the Minkowski metric), where [`Table::PRUNES`]: every
-    /// candidate left out has, in every lane, a larger key than `K` of those kept.
+    /// cell `at` of the row whose lanes lie in `span` along axis 0, read from the row's view
+    /// `row` ([`Table::base_row`]), as bits (candidate `n` at bit `n`; all of them with the
+    /// Minkowski metric), where [`Table::PRUNES`]: every candidate left out has, in every lane,
+    /// a larger key than `K` of those kept.
     ///
     /// Every metric's key but Minkowski's (whose power is not monotone to the last bit) grows
     /// with the size of the delta along axis 0 in floating point, so a candidate's key is at
@@ -717,11 +723,11 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// 3D that keeps about 7, 8, 11 and 14 of the 27 for F1 to F4 for a chunk that spans its
     /// cell (a simulation at jitter 1), and fewer for shorter chunks.
     #[inline(always)]
-    fn contenders<const K: usize>(&self, metric: Metric, at: usize, span: (f32, f32)) -> u32 {
+    fn contenders<const K: usize>(row: &BaseRow<'_, N>, metric: Metric, at: usize, span: (f32, f32)) -> u32 {
         if let Metric::Minkowski(_) = metric {
             return u32::MAX >> (32 - N);
         }
-        let (placed, rest) = (&self.placed[at], &self.cell_rest[at]);
+        let (placed, rest) = (&row.placed[at], &row.records[at]);
         let bound = if K == 1 {
             Self::largest_key(metric, placed[N / 2], rest[N / 2], span)
         } else {
@@ -1170,7 +1176,7 @@ mod tests {
                 let hi = lo + (1.0 - lo) * if trial % 3 == 0 { 1.0 } else { rng.unit() };
                 let lanes: Vec<f32> =
                     (0..LANES).map(|j| (lo + (hi - lo) * j as f32 / 15.0).min(hi)).chain([hi]).collect();
-                let among = table.contenders::<K>(metric, 0, (lo, hi));
+                let among = Table::<3, 27>::contenders::<K>(&table.base_row(), metric, 0, (lo, hi));
                 total += among.count_ones();
                 for &x in &lanes {
                     let key = |n: usize| {
@@ -1191,7 +1197,7 @@ mod tests {
         }
         let table = Table::<3, 27>::new(1, std::iter::empty(), (0, 0));
         assert_eq!(
-            table.contenders::<K>(Metric::Minkowski(3.0), 0, (0.0, 1.0)),
+            Table::<3, 27>::contenders::<K>(&table.base_row(), Metric::Minkowski(3.0), 0, (0.0, 1.0)),
             (1 << 27) - 1,
             "all of them"
         );

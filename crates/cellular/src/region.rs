@@ -609,25 +609,36 @@ impl<const D: usize, const N: usize> Table<D, N> {
 
     /// Computes the entries' key shares along the other axes for the row at `local` there, in
     /// the base block's lines and, with `ring`, in the others too ([`Table::line_offsets`]):
-    /// the same deltas, by the same operations, as the per-point search's.
+    /// the same deltas, by the same operations, as the per-point search's. Each line's offsets
+    /// are sliced once per axis and read in runs of 16: indexed per run, with bounds checks
+    /// and reloads of the slices from the stack, a run took 76 instructions in 3D (AVX2), 21
+    /// so, and 3D F1 rows spent a sixth of their instructions here.
     #[inline(always)]
     fn measure(&mut self, metric: Metric, local: [f32; 4], ring: bool) {
         let width = self.width;
         let lines = if ring { self.line_offsets.len() } else { self.base_lines };
-        for (m, o) in self.line_offsets[..lines].iter().enumerate() {
-            for e in (0..width).step_by(LANES) {
-                let share = rest_share::<F32x16, D>(
+        let jittered = self.offsets.chunks_exact(D * width);
+        for ((o, jittered), shares) in
+            self.line_offsets[..lines].iter().zip(jittered).zip(self.rest.chunks_exact_mut(width))
+        {
+            // Each axis' offsets along the line in runs of 16, and the line's cell centre on it.
+            let mut runs: [_; D] =
+                std::array::from_fn(|a| jittered[a * width..(a + 1) * width].chunks_exact(LANES));
+            let centres: [F32x16; D] = array(
+                #[inline(always)]
+                |a| half_past(F32x16::splat(o[a] as f32)),
+            );
+            for share in shares.chunks_exact_mut(LANES) {
+                let v = rest_share::<F32x16, D>(
                     metric,
                     local,
                     #[inline(always)]
                     |a| {
-                        let at = (m * D + a) * width + e;
-                        let jittered =
-                            F32x16(self.offsets[at..at + LANES].try_into().expect("a lane's worth"));
-                        (jittered, half_past(F32x16::splat(o[a] as f32)))
+                        let run = runs[a].next().expect("as many runs along each axis as of shares");
+                        (F32x16(run.try_into().expect("a lane's worth")), centres[a])
                     },
                 );
-                self.rest[m * width + e..m * width + e + LANES].copy_from_slice(&share.0);
+                share.copy_from_slice(&v.0);
             }
         }
         self.gather_rest();
@@ -1001,14 +1012,15 @@ impl<const D: usize, const N: usize, const K: usize> LaneKernel for RingSearch<'
 }
 
 /// The key share along the other axes ([`Metric::rest_key`]) of a feature point whose jittered
-/// offset and cell centre along axis `a` are `point(a)` (asked for axes 1.. only), from a row
-/// at `local` there: the one expression by which [`Table::measure`] fills a table's lines and
-/// [`Table::ring_rest`] computes a ring cell's share, so that their bits agree (`D` at least 2).
+/// offset and cell centre along axis `a` are `point(a)` (asked once for each of axes 1.., in
+/// order), from a row at `local` there: the one expression by which [`Table::measure`] fills a
+/// table's lines and [`Table::ring_rest`] computes a ring cell's share, so that their bits agree
+/// (`D` at least 2).
 #[inline(always)]
 fn rest_share<R: Real, const D: usize>(
     metric: Metric,
     local: [f32; 4],
-    point: impl Fn(usize) -> (R, R),
+    mut point: impl FnMut(usize) -> (R, R),
 ) -> R {
     let d: Tuple<R, D> = Tuple::from_fn(
         #[inline(always)]
@@ -1077,7 +1089,8 @@ fn gather<T: Copy, U, const N: usize>(
 
 /// [`gather`] without a change of values, line by line: the base block's candidates lie in
 /// lines of consecutive entries (as wide as the block along axis 0), so each record takes a
-/// line's values in one copy.
+/// line's values in one copy, each line's entries sliced once for all the cells (a check per
+/// copy took half the 12 instructions of each of a 3D record's 9 copies, AVX2).
 #[inline(always)]
 fn gather_lines<T: Copy, const D: usize, const N: usize>(
     records: &mut [[T; N]],
@@ -1085,10 +1098,13 @@ fn gather_lines<T: Copy, const D: usize, const N: usize>(
     at: &[usize; N],
 ) {
     let w = const { block_width(D, N) };
-    for (c, record) in records.iter_mut().enumerate() {
-        for (line, values) in record.chunks_exact_mut(w).enumerate() {
-            let start = at[line * w] + c;
-            values.copy_from_slice(&entries[start..start + w]);
+    let cells = records.len();
+    for line in 0..N / w {
+        // The line's entries for every cell, sliced once: each cell's run starts one further.
+        let start = at[line * w];
+        let runs = entries[start..start + cells + w - 1].windows(w);
+        for (record, run) in records.iter_mut().zip(runs) {
+            record[line * w..(line + 1) * w].copy_from_slice(run);
         }
     }
 }

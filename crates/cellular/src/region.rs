@@ -400,6 +400,9 @@ fn store<const K: usize>(
     id: &mut [MaybeUninit<u32>],
 ) {
     if K == 1 {
+        // The chunk taken apart in each branch, not once before them: taken apart before,
+        // its four vectors went to the stack on every chunk, for the cold branch (a 2D F1
+        // chunk ran 170 instructions so, 163 this way; AVX2).
         if m == LANES || (ahead && i + LANES <= d.len()) {
             let (dist, cell_id) = found[0];
             // A whole vector: stored from its registers. (Copied lane by lane, as a part is,
@@ -617,9 +620,9 @@ impl<const D: usize, const N: usize> Table<D, N> {
     fn measure(&mut self, metric: Metric, local: [f32; 4], ring: bool) {
         let width = self.width;
         let lines = if ring { self.line_offsets.len() } else { self.base_lines };
-        let jittered = self.offsets.chunks_exact(D * width);
+        let lines_offsets = self.offsets.chunks_exact(D * width);
         for ((o, jittered), shares) in
-            self.line_offsets[..lines].iter().zip(jittered).zip(self.rest.chunks_exact_mut(width))
+            self.line_offsets[..lines].iter().zip(lines_offsets).zip(self.rest.chunks_exact_mut(width))
         {
             // Each axis' offsets along the line in runs of 16, and the line's cell centre on it.
             let mut runs: [_; D] =

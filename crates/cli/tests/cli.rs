@@ -6,12 +6,30 @@ use std::process::{Command, Output};
 
 use worley_materials::{Preset, all, get, set};
 
-/// A fresh scratch folder for one test.
-fn scratch(name: &str) -> PathBuf {
+/// A fresh scratch folder for one test, removed when the test passes and kept for a look when
+/// it fails.
+struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if !std::thread::panicking() {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
+fn scratch(name: &str) -> Scratch {
     let dir = std::env::temp_dir().join(format!("worley-cli-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    Scratch(dir)
 }
 
 fn worley(args: &[&str]) -> Output {
@@ -95,7 +113,8 @@ fn render_writes_the_cpu_image_with_presets_and_sets_applied() {
 /// where installed (lavapipe in CI), print an error on every start unless the binary sets it.
 #[test]
 fn a_headless_render_prints_nothing_with_quiet_and_no_valid_runtime_dir() {
-    let out = scratch("headless").join("c.png");
+    let dir = scratch("headless");
+    let out = dir.join("c.png");
     let args = ["render", "cells", "-o", s(&out), "--size", "16x16", "--backend", "auto", "--quiet"];
     // Unset, and set to what libwayland calls invalid (not an absolute path).
     for runtime_dir in [None, Some("")] {
@@ -233,7 +252,7 @@ fn bad_input_is_a_clear_message_exit_code_2_and_no_file() {
     std::fs::write(&out, b"old").unwrap();
     fails(&["render", "stone", "-o", o, "--set", "scale=0"]);
     assert_eq!(std::fs::read(&out).unwrap(), b"old");
-    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(&*dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert!(names.iter().all(|n| !n.to_string_lossy().ends_with(".part")), "{names:?}");
 }
 

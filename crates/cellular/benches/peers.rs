@@ -22,6 +22,9 @@
 //! - `noise_rs_all_cores`, `fastnoise_lite_all_cores`: the same, rows split with rayon, on the
 //!   pool of every core as ours.
 //!
+//! The group `build` times [`Cellular::build`] in 2D, 3D and 4D for F4 with each search: what
+//! a program that changes a setting (the jitter, say) pays before its next render.
+//!
 //! Every line reports time per call and, through [`Throughput::Elements`], samples per second.
 //! Read ratios within a group: `peer time / worley time` (equally `worley thrpt / peer thrpt`) is
 //! our speed-up on that workload, `worley_1_thread / worley_all_cores` is how we scale with
@@ -317,6 +320,20 @@ fn bench_scalar(c: &mut Criterion, pools: Pools<'_>) {
     g.finish();
 }
 
+/// [`Cellular::build`], whose exact plan proves its search radius on a grid of samples.
+fn bench_build(c: &mut Criterion) {
+    let mut g = c.benchmark_group("build");
+    for dims in 2..=4 {
+        for (search, name) in [(Search::Paper, "paper"), (Search::Exact, "exact")] {
+            let config = Cellular::default().dims(dims).k(4).search(search);
+            g.bench_function(format!("{dims}d_f4_{name}"), |b| {
+                b.iter(|| black_box(&config).build().expect("valid"))
+            });
+        }
+    }
+    g.finish();
+}
+
 fn bench(c: &mut Criterion) {
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
     let all = rayon::ThreadPoolBuilder::new().build().expect("a pool of every core");
@@ -331,6 +348,7 @@ fn bench(c: &mut Criterion) {
         }
     }
     bench_scalar(c, pools);
+    bench_build(c);
 }
 
 criterion_group!(benches, bench);

@@ -29,7 +29,7 @@
 //! points: the grid check is a proof, not a sample. Both sides are symmetric under
 //! permutations of the axes too (the block is, and every metric), so only the grid points
 //! whose coordinates are in order are evaluated: 969 of 4913 in 3D, 495 of 6561 in 4D (with
-//! half the steps). A 3D plan takes about 0.2 ms to build and a 4D one 0.3 ms (2.6 and 13 ms
+//! half the steps). A 3D plan takes about 0.2 ms to build and a 4D one 0.4 ms (2.6 and 13 ms
 //! on the whole grid). Where `R` is the base radius the base search is exact as it stands and
 //! no second look is recorded; otherwise the samples that fail the per-sample test look at the
 //! ring of cells between the base block and radius `R`, in a lazy region.

@@ -151,8 +151,9 @@ fn pack<const D: usize>(offset: [i32; D]) -> u32 {
 
 /// The feature point of the cell with coordinates `c` (not yet wrapped): the cell's
 /// coordinates (wrapped into `[0, period)` on a periodic lattice), the point's offset from the
-/// cell's centre (already scaled by the jitter) and the cell's id. The one definition of where
-/// feature points are, for the per-point search and the region renderer's tables alike.
+/// cell's centre (already scaled by the jitter) and the cell's id: where feature points are,
+/// for the winners, the exact search's ring and the region renderer's tables
+/// ([`base_candidates`] takes the same steps, with the hash's affine part shared).
 #[inline(always)]
 pub(crate) fn cell_point<R: Real, const D: usize>(
     plan: &Plan,
@@ -226,7 +227,8 @@ fn jittered<R: Real, const D: usize>(lat: &Lattice<R, D>, steps: Tuple<R, D>, id
 }
 
 /// The feature point of the cell at offset `o` (also given as floats, `of`) from the sample's
-/// cell, with its key: the one definition both the candidates and the winners are computed by.
+/// cell, with its key: the one definition the ring's candidates and the winners are computed
+/// by ([`base_candidates`] takes the same steps, with the same bits).
 #[inline(always)]
 fn feature<R: Real, const D: usize>(
     plan: &Plan,
@@ -487,9 +489,9 @@ pub(crate) fn nearest_ids<R: Real, const D: usize, const N: usize, const K: usiz
     distances_ids(plan.metric, &best)
 }
 
-/// The per-point search for the sample at `local` in `cell`: the base block's candidates,
-/// tagged by `tag` of their cell offset and id, through [`select`], with the ring's from
-/// `ring`.
+/// The per-point search for the sample at `local` in `cell`: the selection network over the
+/// base block's candidates, tagged by `tag` of their cell offset and id, then [`settle`], with
+/// the ring's candidates from `ring`.
 #[inline(always)]
 fn search<R: Real, const D: usize, const N: usize, const K: usize>(
     plan: &Plan,
@@ -499,7 +501,8 @@ fn search<R: Real, const D: usize, const N: usize, const K: usize>(
     ring: impl Fn([i32; D]) -> Candidate<R>,
 ) -> [Candidate<R>; K] {
     assert!(K == plan.k, "K is the plan's k");
-    select::<R, D, N, K>(plan, lat.jitter, local, base_candidates(plan, lat, cell, local, tag), ring)
+    let best = Selection::<N, K>::apply(base_candidates(plan, lat, cell, local, tag));
+    settle(plan, lat.jitter, local, best, ring)
 }
 
 /// The distances and tags of the winners `best` (tags that are cell ids).
@@ -558,34 +561,19 @@ fn base_candidates<R: Real, const D: usize, const N: usize>(
     )
 }
 
-/// The `K` best of the base block's candidates `cands` (in block order) for the sample at
-/// `local`: the selection network, and with an exact plan the wider search where the result is
-/// not provably final, taking the ring's candidates from `ring`. The one search that the
-/// per-point path and the region renderer share, so both break ties alike.
-#[inline(always)]
-pub(crate) fn select<R: Real, const D: usize, const N: usize, const K: usize>(
-    plan: &Plan,
-    jitter: R,
-    local: Tuple<R, D>,
-    cands: Tuple<Candidate<R>, N>,
-    ring: impl Fn([i32; D]) -> Candidate<R>,
-) -> [Candidate<R>; K] {
-    settle(plan, plan.metric, jitter, local, Selection::<N, K>::apply(cands), ring)
-}
-
 /// The `K` best `best` of the base block, with an exact plan made final: the wider search
-/// where they are not provably the `K` nearest, taking the ring's candidates from `ring`.
-/// `metric` is the plan's, given apart so that a caller that chose it once passes a constant.
+/// where they are not provably the `K` nearest, taking the ring's candidates from `ring`. The
+/// region renderer's tables take the same steps ([`unsure`], then the ring's cells in its
+/// order, the same skipped), with the same bits.
 #[inline(always)]
 pub(crate) fn settle<R: Real, const D: usize, const K: usize>(
     plan: &Plan,
-    metric: Metric,
     jitter: R,
     local: Tuple<R, D>,
     best: [Candidate<R>; K],
     ring: impl Fn([i32; D]) -> Candidate<R>,
 ) -> [Candidate<R>; K] {
-    let Some(unsure) = unsure(plan, metric, jitter, local, &best) else {
+    let Some(unsure) = unsure(plan, plan.metric, jitter, local, &best) else {
         return best;
     };
     let search = RingSearch { plan, jitter, local, best, ring };
@@ -700,7 +688,8 @@ impl<R: Real, const D: usize> Reach<R, D> {
 }
 
 /// The lanes whose `K` best `best` of the base block an exact plan's wider search must settle:
-/// those whose `K`-th key exceeds every key from outside the block ([`outside_key`]); `None`
+/// those whose `K`-th key exceeds the least key a point outside the block can have
+/// ([`outside_key`]); `None`
 /// where the plan searches no further than the block. No lane with a NaN key is unsure.
 #[inline(always)]
 pub(crate) fn unsure<R: Real, const D: usize, const K: usize>(

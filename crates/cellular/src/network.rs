@@ -608,11 +608,14 @@ mod tests {
         up_to_four!(check_streamed, 27, 4);
         up_to_four!(check_streamed, 81, 5);
         // Where candidates are made as they enter: every minimum, and the insertion networks
-        // (2D and 3D F2, 3D F3 and F4), which the region renderer streams. (Checked when the
+        // (2D F2 and F3, 3D F2 to F4), which the region renderer streams. (Checked when the
         // test compiles.)
         const {
             assert!(Selection::<9, 1>::STREAMS && Selection::<27, 1>::STREAMS && Selection::<81, 1>::STREAMS);
-            assert!(Selection::<9, 2>::STREAMS && Selection::<27, 3>::STREAMS && Selection::<27, 4>::STREAMS);
+            assert!(Selection::<9, 2>::STREAMS && Selection::<9, 3>::STREAMS);
+            assert!(
+                Selection::<27, 2>::STREAMS && Selection::<27, 3>::STREAMS && Selection::<27, 4>::STREAMS
+            );
             assert!(!Selection::<9, 4>::STREAMS, "the pruned sort takes fewer comparators there");
         }
     }

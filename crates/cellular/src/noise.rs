@@ -344,7 +344,7 @@ impl Noise {
     pub fn config(&self) -> &Cellular {
         &self.config
     }
-    /// The search plan (block sizes, exact radius, network).
+    /// The search plan (metric, base and exact radii, the ring's cells).
     #[must_use]
     pub fn plan(&self) -> &Plan {
         &self.plan
@@ -409,8 +409,8 @@ impl Noise {
 /// Region rendering, with the crate's `render` feature (on by default).
 #[cfg(feature = "render")]
 impl Noise {
-    /// How region sample `index` (per axis) is split into cell and local offset: `q = frac0 +
-    /// index * spacing` in f32, relative to the region origin's cell, then floor.
+    /// `region` checked, and its origin split per axis into cell and local offset, from which
+    /// [`axis_point`] places each sample.
     fn region_axes(&self, region: &Region) -> Result<Vec<(i32, f32)>, CellularError> {
         self.check_arity(region.origin.len())?;
         self.check_arity(region.size.len())?;
@@ -442,8 +442,9 @@ impl Noise {
         Ok(axes.iter().zip(index).map(|(&axis, &i)| axis_point(axis, i, sp)).unzip())
     }
 
-    /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes, each
-    /// cell's feature point made once per row (see the crate's `region` module). Sample
+    /// F1..Fk and cell ids at every sample of `region`, on all cores with SIMD lanes: in 2D and
+    /// 3D, at enough samples a cell, each cell's feature point made once for the rows that
+    /// share it, and point by point otherwise (see the crate's `region` module). Sample
     /// `i` is exactly [`Noise::sample_split`] at [`Noise::region_point`]`(region, i)`, whatever
     /// the thread count.
     pub fn render(&self, region: &Region) -> Result<Field, CellularError> {
@@ -481,7 +482,8 @@ impl Noise {
                 place
             })
             .collect();
-        // Every row is cut into the same chunks along axis 0. Bands of rows write the buffers
+        // Rows that render from tables are all cut into the same chunks along axis 0. Bands of
+        // rows write the buffers
         // in parallel (no serial zeroing first); rows of a band that share their cells share
         // their feature points. Each band is a task of its own: left to split adaptively, rayon
         // ran up to a quarter of the bands as one task, which the other core could not share,

@@ -22,8 +22,9 @@
 //! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
 //! a chunk builds each candidate's key from it by the same operations in the same order
 //! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
-//! over the same candidates in the same order and the same exact search
-//! ([`settle`](crate::basis::settle)), so every sample gets the per-point path's bits, ties
+//! over the same candidates in the same order and the per-point path's exact search in its own
+//! steps (the test of [`settle`](crate::basis::settle), [`unsure`], then the ring's cells in the
+//! same order, from the table), so every sample gets the per-point path's bits, ties
 //! included. (The candidates a 3D chunk skips are beaten by `k` others in every lane, and the
 //! streamed networks keep the first of equal keys, so skipping them keeps the bits:
 //! [`Selection::streamed_among`]; the ring cells a chunk's search skips cannot enter its `k`
@@ -144,8 +145,8 @@ const fn table_samples(d: usize, k: usize) -> f32 {
 }
 
 /// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a
-/// module of their own. Through one dispatcher, all 64 (16 shapes, each point by point and from
-/// tables, each for AVX2 and AVX-512) sat in one codegen unit, which LLVM optimised on one
+/// module of their own. Through one dispatcher, the 64 kernels there were then (16 shapes, each
+/// point by point and from tables, each for AVX2 and AVX-512) sat in one codegen unit, which LLVM optimised on one
 /// thread: the crate's release build used one core of two.
 pub(crate) struct Shape<const D: usize, const K: usize>;
 
@@ -523,7 +524,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
     const PRUNES: bool = LANES < N && N <= 2 * LANES;
 
     /// An empty table reaching `radius` cells around chunks whose cells along axis 0 run from
-    /// `cells.0` to `cells.1`, with the exact search's `ring` (within `radius`).
+    /// `first` to `last`, with the exact search's `ring` (within `radius`).
     #[inline(always)]
     fn new(radius: u32, ring: impl Iterator<Item = [i32; D]>, (first, last): (u32, u32)) -> Self {
         let radius = (radius as i32).max(block_radius(D, N));
@@ -887,8 +888,8 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// all in one cell, with the table's points as candidates (where [`Table::PRUNES`], those
     /// in `among`, its [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose
     /// result the exact search must settle ([`unsure`]; `None` where it has no ring): the
-    /// per-point search's result where no lane is unsure, and [`Table::settled`] makes it so
-    /// where some are. `metric` is the plan's, [chosen](Metric::chosen) by the caller once per
+    /// per-point search's result where no lane is unsure, and [`Table::ring_all`] (F1, F2) or
+    /// [`Table::settled`] (F3, F4, after the row's other chunks) makes it so where some are. `metric` is the plan's, [chosen](Metric::chosen) by the caller once per
     /// row, and `row` the row's view of the base block ([`Table::base_row`]).
     #[inline(always)]
     fn base_nearest<const K: usize>(

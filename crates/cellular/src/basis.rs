@@ -382,49 +382,84 @@ pub fn feature_at<R: Real, const D: usize>(
 #[inline(always)]
 fn outside_key<R: Real, const D: usize>(metric: Metric, jitter: R, local: Tuple<R, D>, r: f32) -> R {
     let h = border_margin(jitter);
-    // The metric chosen once, each axis' share of the key computed once (inside the block:
-    // the distance to its nearest box; across: to the nearest box beyond the block), and each
-    // offset's shares picked by constant indices. A rolled loop over the axes that built each
-    // offset and its key afresh was vectorised by LLVM across the axes, into gathers and
-    // scatters that took 40% of an exact 3D render.
     metric.chosen(
         #[inline(always)]
-        |chosen| {
-            let metric = match chosen {
-                Metric::Minkowski(_) => Metric::Chebyshev,
-                other => other,
-            };
-            let inside: Tuple<R, D> = local.map(
-                #[inline(always)]
-                |l| metric.share(own_box_gap(h, l)),
-            );
-            let across: Tuple<R, D> = local.map(
-                #[inline(always)]
-                |l| metric.share(h + l.min(R::one() - l) + r),
-            );
-            let mut best = R::splat(f32::INFINITY);
-            unrolled::<D>(
-                #[inline(always)]
-                |i| {
-                    let shares: Tuple<R, D> = Tuple::from_fn(
-                        #[inline(always)]
-                        |a| if a == i { across.0[a] } else { inside.0[a] },
-                    );
-                    best = best.min(metric.joined(shares));
-                },
-            );
-            match chosen {
-                Metric::Minkowski(p) => best.pow(R::splat(p)),
-                _ => best,
-            }
+        |metric| {
+            outside_key_of(
+                metric,
+                local.map(
+                    #[inline(always)]
+                    |l| OutsideShares::at(metric, h, l, r),
+                ),
+            )
         },
     )
+}
+
+/// A sample's shares, along one axis, of [`outside_key`] (in the metric its keys are joined
+/// in: Chebyshev's for Minkowski): inside the block, the gap to the box of the cells level with
+/// it; across, the gap to the nearest box beyond the block. Region rows, whose samples share
+/// every axis but the first, make the others' once per row.
+#[derive(Clone, Copy)]
+pub(crate) struct OutsideShares<R> {
+    inside: R,
+    across: R,
+}
+
+impl<R: Real> OutsideShares<R> {
+    /// The shares of a sample at `l` along its axis, in `metric`, for points kept `h` from
+    /// their cells' borders ([`border_margin`]) and a block of radius `r`.
+    #[inline(always)]
+    pub(crate) fn at(metric: Metric, h: R, l: R, r: f32) -> Self {
+        let metric = joined_in(metric);
+        OutsideShares {
+            inside: metric.share(own_box_gap(h, l)),
+            across: metric.share(h + l.min(R::one() - l) + r),
+        }
+    }
+}
+
+/// The metric [`outside_key`] joins its shares in: Chebyshev's for Minkowski (see there).
+#[inline(always)]
+fn joined_in(metric: Metric) -> Metric {
+    match metric {
+        Metric::Minkowski(_) => Metric::Chebyshev,
+        other => other,
+    }
+}
+
+/// [`outside_key`] from each axis' [`OutsideShares`], made in `metric`: the least over the
+/// axes of the key across the block along that axis and inside it along the others, each
+/// offset's shares picked by constant indices. (A rolled loop over the axes that built each
+/// offset and its key afresh was vectorised by LLVM across the axes, into gathers and scatters
+/// that took 40% of an exact 3D render.)
+#[inline(always)]
+pub(crate) fn outside_key_of<R: Real, const D: usize>(
+    metric: Metric,
+    shares: Tuple<OutsideShares<R>, D>,
+) -> R {
+    let joined = joined_in(metric);
+    let mut best = R::splat(f32::INFINITY);
+    unrolled::<D>(
+        #[inline(always)]
+        |i| {
+            let offset: Tuple<R, D> = Tuple::from_fn(
+                #[inline(always)]
+                |a| if a == i { shares.0[a].across } else { shares.0[a].inside },
+            );
+            best = best.min(joined.joined(offset));
+        },
+    );
+    match metric {
+        Metric::Minkowski(p) => best.pow(R::splat(p)),
+        _ => best,
+    }
 }
 
 /// How far a feature point keeps from its cell's borders along each axis, `(1 - jitter) / 2`:
 /// the point lies in `[h, 1 - h]` of its cell.
 #[inline(always)]
-fn border_margin<R: Real>(jitter: R) -> R {
+pub(crate) fn border_margin<R: Real>(jitter: R) -> R {
     (R::one() - jitter) * 0.5
 }
 
@@ -699,11 +734,26 @@ pub(crate) fn unsure<R: Real, const D: usize, const K: usize>(
     local: Tuple<R, D>,
     best: &[Candidate<R>; K],
 ) -> Option<R::M> {
-    if plan.exact_radius <= plan.base_radius {
-        return None;
-    }
-    let bound = outside_key(metric, jitter, local, plan.base_radius as f32);
-    Some(best[K - 1].key.gt(bound))
+    unsure_of(
+        plan.searches_ring(),
+        best,
+        #[inline(always)]
+        || outside_key(metric, jitter, local, plan.base_radius as f32),
+    )
+}
+
+/// [`unsure`] from the bound that `bound` makes ([`outside_key`]'s, asked for only where the
+/// plan `searches_ring`).
+#[inline(always)]
+pub(crate) fn unsure_of<R: Real, const K: usize>(
+    searches_ring: bool,
+    best: &[Candidate<R>; K],
+    bound: impl FnOnce() -> R,
+) -> Option<R::M> {
+    searches_ring.then(
+        #[inline(always)]
+        || best[K - 1].key.gt(bound()),
+    )
 }
 
 /// The width `w = 2r+1` along each axis of a block of `n = w^d` cells, as a constant.

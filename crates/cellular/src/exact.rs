@@ -125,6 +125,12 @@ impl Plan {
         (2 * self.base_radius as usize + 1).pow(self.dims as u32)
     }
 
+    /// Whether the exact search looks beyond the base block (for the samples it is unsure of).
+    #[must_use]
+    pub(crate) fn searches_ring(&self) -> bool {
+        self.exact_radius > self.base_radius
+    }
+
     /// Number of extra cells the wider search visits.
     #[must_use]
     pub fn ring_cells(&self) -> usize {

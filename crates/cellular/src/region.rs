@@ -23,7 +23,7 @@
 //! a chunk builds each candidate's key from it by the same operations in the same order
 //! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
 //! over the same candidates in the same order and the per-point path's exact search in its own
-//! steps (the test of [`settle`](crate::basis::settle), [`unsure`], then the ring's cells in the
+//! steps (the test of [`settle`](crate::basis::settle), [`unsure`](crate::basis::unsure), then the ring's cells in the
 //! same order, from the table), so every sample gets the per-point path's bits, ties
 //! included. (The candidates a 3D chunk skips are beaten by `k` others in every lane, and the
 //! streamed networks keep the first of equal keys, so skipping them keeps the bits:
@@ -41,8 +41,9 @@ use worley_shade::lanes::LANES;
 use worley_shade::{Dispatcher, F32x16, Home, LaneKernel, M32x16, Mask, Real, Tuple, U32x16, Uint, array};
 
 use crate::basis::{
-    Candidate, Lattice, block_centres, block_offset, block_offsets, block_radius, block_width, cell_point,
-    delta_along, delta_from, distances_ids, half_past, nearest_ids, placed_along, unsure,
+    Candidate, Lattice, OutsideShares, block_centres, block_offset, block_offsets, block_radius, block_width,
+    border_margin, cell_point, delta_along, delta_from, distances_ids, half_past, nearest_ids,
+    outside_key_of, placed_along, unsure_of,
 };
 use crate::exact::Plan;
 use crate::metric::Metric;
@@ -273,6 +274,7 @@ where
                 |metric| {
                     let mut pending = 0;
                     let base = table.base_row();
+                    let bound = RowBound::<D>::new(plan, metric, lat.jitter, place.local);
                     // Every chunk's candidates chosen before any chunk is searched. Chosen in
                     // the chunk loop, each chunk's search waited on its bound, its tests and
                     // then its candidates' loads, and the chunks hardly overlapped: 3D F1 and F2
@@ -290,8 +292,7 @@ where
                     for (chunk, part) in band.chunks.iter().enumerate() {
                         let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
                         let visits = if Table::<D, N>::PRUNES { among[chunk] } else { 0 };
-                        let (best, lanes) =
-                            table.base_nearest::<K>(plan, metric, &lat, (c, l), visits, &base);
+                        let (best, lanes) = table.base_nearest::<K>(metric, &bound, (c, l), visits, &base);
                         let best = match lanes {
                             Some(lanes) if !Self::DEFERS_RING => F32x16::lazy_select(
                                 lanes,
@@ -343,6 +344,64 @@ impl<const D: usize, const N: usize, const K: usize> TableBand<'_, D, N, K> {
     /// (beside the base block's 9) for every row took a sixth of an exact F1 render's
     /// instructions.
     const DEFERS_RING: bool = K >= 3;
+}
+
+/// A row's part of the bound that proves a chunk's `K` best final ([`unsure`](crate::basis::unsure)): its samples'
+/// shares along the axes but the first, the same for the whole row, made once per row. (Made
+/// per chunk, with the plan's radii loaded there, the exact search's test took a 2D F1 chunk
+/// from 149 instructions to 220; 189 so, AVX2.)
+#[derive(Clone, Copy)]
+struct RowBound<const D: usize> {
+    /// Whether the exact search looks beyond the base block ([`Plan::searches_ring`]).
+    searches_ring: bool,
+    /// How far points keep from their cells' borders ([`border_margin`]).
+    h: F32x16,
+    /// The base block's radius.
+    r: f32,
+    /// The row's shares along each axis (axis 0's unused).
+    shares: [OutsideShares<F32x16>; D],
+}
+
+impl<const D: usize> RowBound<D> {
+    /// The bound's part for the row at `local` along the other axes, in the chosen `metric`.
+    #[inline(always)]
+    fn new(plan: &Plan, metric: Metric, jitter: F32x16, local: [f32; 4]) -> Self {
+        let (h, r) = (border_margin(jitter), plan.base_radius as f32);
+        let shares = array(
+            #[inline(always)]
+            |a| OutsideShares::at(metric, h, F32x16::splat(local[a]), r),
+        );
+        RowBound { searches_ring: plan.searches_ring(), h, r, shares }
+    }
+
+    /// The lanes of the row's chunk at `local0` along axis 0 whose `K` best `best` the exact
+    /// search must settle: [`unsure`](crate::basis::unsure)'s, bit for bit.
+    #[inline(always)]
+    fn unsure<const K: usize>(
+        &self,
+        metric: Metric,
+        local0: F32x16,
+        best: &[Candidate<F32x16>; K],
+    ) -> Option<M32x16> {
+        unsure_of(
+            self.searches_ring,
+            best,
+            #[inline(always)]
+            || {
+                let shares: Tuple<OutsideShares<F32x16>, D> = Tuple::from_fn(
+                    #[inline(always)]
+                    |a| {
+                        if a == 0 {
+                            OutsideShares::at(metric, self.h, local0, self.r)
+                        } else {
+                            self.shares[a]
+                        }
+                    },
+                );
+                outside_key_of(metric, shares)
+            },
+        )
+    }
 }
 
 /// A run of up to 16 samples of a row in one cell along axis 0, as [`row_chunks`] cuts rows.
@@ -887,16 +946,15 @@ impl<const D: usize, const N: usize> Table<D, N> {
     /// The `K` nearest of the base block to the chunk of samples at `local` in cells `cell`,
     /// all in one cell, with the table's points as candidates (where [`Table::PRUNES`], those
     /// in `among`, its [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose
-    /// result the exact search must settle ([`unsure`]; `None` where it has no ring): the
+    /// result the exact search must settle ([`unsure`](crate::basis::unsure); `None` where it has no ring): the
     /// per-point search's result where no lane is unsure, and [`Table::ring_all`] (F1, F2) or
     /// [`Table::settled`] (F3, F4, after the row's other chunks) makes it so where some are. `metric` is the plan's, [chosen](Metric::chosen) by the caller once per
     /// row, and `row` the row's view of the base block ([`Table::base_row`]).
     #[inline(always)]
     fn base_nearest<const K: usize>(
         &self,
-        plan: &Plan,
         metric: Metric,
-        lat: &Lattice<F32x16, D>,
+        bound: &RowBound<D>,
         (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
         among: u32,
         row: &BaseRow<'_, N>,
@@ -922,8 +980,7 @@ impl<const D: usize, const N: usize> Table<D, N> {
                 |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
             ))
         };
-        let unsure = unsure::<F32x16, D, K>(plan, metric, lat.jitter, local, &best);
-        (best, unsure)
+        (best, bound.unsure(metric, local.0[0], &best))
     }
 
     /// The `K` nearest to the lanes of chunk `part` of the row, from the base block's `best`
@@ -1116,6 +1173,7 @@ fn gather_lines<T: Copy, const D: usize, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::basis::unsure;
 
     #[test]
     fn scalar_and_lane_positions_agree_bit_for_bit() {

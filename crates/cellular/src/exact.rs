@@ -185,11 +185,11 @@ fn ordered_points(d: usize, steps: usize) -> impl Iterator<Item = [usize; 4]> {
     })
 }
 
-/// `UB_k(l) - bound_r(l)` for the sample at `l` (see the module docs): how far inside the
-/// search of radius `r` the `k`-th nearest point is sure to lie, where it is negative, with the
-/// centres of the base block's cells (`o + 1/2`) in `centres`. The same for every permutation of `l`'s coordinates, since the
-/// block and every metric are symmetric under permutations of the axes, and under
-/// `l_i -> 1 - l_i`. `ub` holds a key for each of the block's cells.
+/// `UB_k(l) - bound_r(l)` for the sample at `l` (see the module docs): how far inside the search of
+/// radius `r` the `k`-th nearest point is sure to lie, where it is negative, with the centres of
+/// the base block's cells (`o + 1/2`) in `centres`. The same for every permutation of `l`'s
+/// coordinates, since the block and every metric are symmetric under permutations of the axes, and
+/// under `l_i -> 1 - l_i`. `ub` holds a key for each of the block's cells.
 fn slack(
     k: usize,
     metric: Metric,

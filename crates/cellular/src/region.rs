@@ -19,21 +19,20 @@
 //! 3D with AVX2 or AVX-512, where they pay for their code: a 1D row has no other rows to share
 //! its table with, and renders faster point by point ([`table_samples`]).
 //!
-//! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and
-//! a chunk builds each candidate's key from it by the same operations in the same order
-//! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network
-//! over the same candidates in the same order and the per-point path's exact search in its own
-//! steps (the test of [`settle`](crate::basis::settle), [`unsure`](crate::basis::unsure), then the ring's cells in the
-//! same order, from the table), so every sample gets the per-point path's bits, ties
+//! The table holds exactly what the per-point search computes for a cell ([`cell_point`]), and a
+//! chunk builds each candidate's key from it by the same operations in the same order
+//! ([`Metric::key`] joins axis 0's share last for this), then runs the same selection network over
+//! the same candidates in the same order and the per-point path's exact search in its own steps
+//! (the test of [`settle`](crate::basis::settle), [`unsure`](crate::basis::unsure), then the ring's
+//! cells in the same order, from the table), so every sample gets the per-point path's bits, ties
 //! included. (The candidates a 3D chunk skips are beaten by `k` others in every lane, and the
 //! streamed networks keep the first of equal keys, so skipping them keeps the bits:
-//! [`Selection::streamed_among`]; the ring cells a chunk's search skips cannot enter its `k`
-//! best: [`Table::ring_inserted`].) Where the network allows,
-//! it runs [streamed](Selection::streamed): each candidate is made where the network takes
-//! it, and only the best `k` are live at once (all 27 of a 3D chunk spilled to the stack
-//! otherwise). Rows with few samples per cell, whose chunks would leave most lanes idle, take
-//! the per-point path itself: below 4 a cell, or more where tables pay less
-//! ([`table_samples`]).
+//! [`Selection::streamed_among`]; the ring cells a chunk's search skips cannot enter its `k` best:
+//! [`Table::ring_inserted`].) Where the network allows, it runs [streamed](Selection::streamed):
+//! each candidate is made where the network takes it, and only the best `k` are live at once (all
+//! 27 of a 3D chunk spilled to the stack otherwise). Rows with few samples per cell, whose chunks
+//! would leave most lanes idle, take the per-point path itself: below 4 a cell, or more where
+//! tables pay less ([`table_samples`]).
 
 use std::mem::MaybeUninit;
 
@@ -145,10 +144,10 @@ const fn table_samples(d: usize, k: usize) -> f32 {
     }
 }
 
-/// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a
-/// module of their own. Through one dispatcher, the 64 kernels there were then (16 shapes, each
-/// point by point and from tables, each for AVX2 and AVX-512) sat in one codegen unit, which LLVM optimised on one
-/// thread: the crate's release build used one core of two.
+/// The renderer's kernels for `D` dimensions and the `K` nearest points, whose [`Home`] is a module
+/// of their own. Through one dispatcher, the 64 kernels there were then (16 shapes, each point by
+/// point and from tables, each for AVX2 and AVX-512) sat in one codegen unit, which LLVM optimised
+/// on one thread: the crate's release build used one core of two.
 pub(crate) struct Shape<const D: usize, const K: usize>;
 
 worley_shade::homes! {
@@ -346,10 +345,10 @@ impl<const D: usize, const N: usize, const K: usize> TableBand<'_, D, N, K> {
     const DEFERS_RING: bool = K >= 3;
 }
 
-/// A row's part of the bound that proves a chunk's `K` best final ([`unsure`](crate::basis::unsure)): its samples'
-/// shares along the axes but the first, the same for the whole row, made once per row. (Made
-/// per chunk, with the plan's radii loaded there, the exact search's test took a 2D F1 chunk
-/// from 149 instructions to 220; 189 so, AVX2.)
+/// A row's part of the bound that proves a chunk's `K` best final
+/// ([`unsure`](crate::basis::unsure)): its samples' shares along the axes but the first, the same
+/// for the whole row, made once per row. (Made per chunk, with the plan's radii loaded there, the
+/// exact search's test took a 2D F1 chunk from 149 instructions to 220; 189 so, AVX2.)
 #[derive(Clone, Copy)]
 struct RowBound<const D: usize> {
     /// Whether the exact search looks beyond the base block ([`Plan::searches_ring`]).
@@ -943,13 +942,15 @@ impl<const D: usize, const N: usize> Table<D, N> {
         cell.wrapping_sub(self.first) as usize
     }
 
-    /// The `K` nearest of the base block to the chunk of samples at `local` in cells `cell`,
-    /// all in one cell, with the table's points as candidates (where [`Table::PRUNES`], those
-    /// in `among`, its [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose
-    /// result the exact search must settle ([`unsure`](crate::basis::unsure); `None` where it has no ring): the
-    /// per-point search's result where no lane is unsure, and [`Table::ring_all`] (F1, F2) or
-    /// [`Table::settled`] (F3, F4, after the row's other chunks) makes it so where some are. `metric` is the plan's, [chosen](Metric::chosen) by the caller once per
-    /// row, and `row` the row's view of the base block ([`Table::base_row`]).
+    /// The `K` nearest of the base block to the chunk of samples at `local` in cells `cell`, all in
+    /// one cell, with the table's points as candidates (where [`Table::PRUNES`], those in `among`,
+    /// its [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose result the
+    /// exact search must settle ([`unsure`](crate::basis::unsure); `None` where it has no ring):
+    /// the per-point search's result where no lane is unsure, and [`Table::ring_all`] (F1, F2) or
+    /// [`Table::settled`] (F3, F4, after the row's other chunks) makes it so where some are.
+    /// `metric` is the plan's, [chosen](Metric::chosen) by the caller once per row, `bound` the
+    /// row's part of the exact search's test ([`RowBound`]) and `row` the row's view of the base
+    /// block ([`Table::base_row`]).
     #[inline(always)]
     fn base_nearest<const K: usize>(
         &self,

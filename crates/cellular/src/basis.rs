@@ -724,8 +724,8 @@ impl<R: Real, const D: usize> Reach<R, D> {
 
 /// The lanes whose `K` best `best` of the base block an exact plan's wider search must settle:
 /// those whose `K`-th key exceeds the least key a point outside the block can have
-/// ([`outside_key`]); `None`
-/// where the plan searches no further than the block. No lane with a NaN key is unsure.
+/// ([`outside_key`]); `None` where the plan searches no further than the block. No lane with a
+/// NaN key is unsure.
 #[inline(always)]
 pub(crate) fn unsure<R: Real, const D: usize, const K: usize>(
     plan: &Plan,

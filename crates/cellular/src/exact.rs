@@ -144,14 +144,25 @@ impl Plan {
 }
 
 /// Whether a search of radius `r` finds the true `k` nearest for every sample (see the module
-/// docs for the argument): the [`slack`] is below `-d s` at every point of the grid of spacing
-/// `s` over `[0, 1/2]^d` whose coordinates are in order ([`ordered_points`]).
+/// docs for the argument): the bound holds at every point of the grid over `[0, 1/2]^d` whose
+/// coordinates are in order ([`ordered_points`]).
 fn provably_exact(d: usize, k: usize, metric: Metric, j: f64, base: usize, r: usize) -> bool {
-    let steps = grid_steps(d);
-    let s = 0.5 / steps as f64;
+    holds_on(ordered_points(d, grid_steps(d)), (d, k, metric, j), (base, r))
+}
+
+/// Whether the [`slack`] is below `-d s` at each of `points` (indices on the grid of
+/// [`grid_steps`] steps of `s` along each axis of `[0, 1/2]`), for `d` dimensions, the `k`
+/// nearest, `metric` and jitter `j`, and a search of radius `r` around a base block of radius
+/// `base`.
+fn holds_on(
+    points: impl Iterator<Item = [usize; 4]>,
+    (d, k, metric, j): (usize, usize, Metric, f64),
+    (base, r): (usize, usize),
+) -> bool {
+    let s = 0.5 / grid_steps(d) as f64;
     let centres = cell_centres(d, base);
     let mut ub = vec![0.0f64; centres.len()];
-    ordered_points(d, steps).all(|p| {
+    points.into_iter().all(|p| {
         let l = p.map(|i| i as f64 * s);
         slack(k, metric, j, (&centres, r), &l[..d], &mut ub) <= -(d as f64) * s
     })
@@ -302,13 +313,8 @@ mod tests {
     fn the_ordered_grid_finds_the_radius_the_whole_grid_does() {
         let on_the_whole_grid = |d: usize, k: usize, metric: Metric, j: f64, r: usize| {
             let steps = grid_steps(d);
-            let s = 0.5 / steps as f64;
-            let centres = cell_centres(d, 1);
-            let mut ub = vec![0.0; centres.len()];
-            (0..(steps + 1).pow(d as u32)).all(|n| {
-                let l = grid_point(d, steps, n).map(|i| i as f64 * s);
-                slack(k, metric, j, (&centres, r), &l[..d], &mut ub) <= -(d as f64) * s
-            })
+            let whole = (0..(steps + 1).pow(d as u32)).map(|n| grid_point(d, steps, n));
+            holds_on(whole, (d, k, metric, j), (1, r))
         };
         for d in 2..=4 {
             for (metric, k, j) in

@@ -483,12 +483,12 @@ impl Noise {
             })
             .collect();
         // Rows that render from tables are all cut into the same chunks along axis 0. Bands of
-        // rows write the buffers
-        // in parallel (no serial zeroing first); rows of a band that share their cells share
-        // their feature points. Each band is a task of its own: left to split adaptively, rayon
-        // ran up to a quarter of the bands as one task, which the other core could not share,
-        // and a core idled for about a tenth of a two-thread render. Rows rendered point by
-        // point share nothing, and long ones are cut into segments, a task each.
+        // rows write the buffers in parallel (no serial zeroing first); rows of a band that share
+        // their cells share their feature points. Each band is a task of its own: left to split
+        // adaptively, rayon ran up to a quarter of the bands as one task, which the other core
+        // could not share, and a core idled for about a tenth of a two-thread render. Rows
+        // rendered point by point share nothing, and long ones are cut into segments, a task
+        // each.
         let dims = self.config.dims;
         let tables = from_tables(dims, k, sp);
         let chunks = if tables { row_chunks(axes[0], sp, row) } else { Vec::new() };

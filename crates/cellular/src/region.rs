@@ -289,9 +289,9 @@ where
                         }
                     }
                     for (chunk, part) in band.chunks.iter().enumerate() {
-                        let (c, l) = lanes_at::<D>(place, U32x16::splat(part.cell), part.local0);
                         let visits = if Table::<D, N>::PRUNES { among[chunk] } else { 0 };
-                        let (best, lanes) = table.base_nearest::<K>(metric, &bound, (c, l), visits, &base);
+                        let (best, lanes) =
+                            table.base_nearest::<K>(metric, &bound, (part.cell, part.local0), visits, &base);
                         let best = match lanes {
                             Some(lanes) if !Self::DEFERS_RING => F32x16::lazy_select(
                                 lanes,
@@ -942,11 +942,12 @@ impl<const D: usize, const N: usize> Table<D, N> {
         cell.wrapping_sub(self.first) as usize
     }
 
-    /// The `K` nearest of the base block to the chunk of samples at `local` in cells `cell`, all in
-    /// one cell, with the table's points as candidates (where [`Table::PRUNES`], those in `among`,
-    /// its [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose result the
-    /// exact search must settle ([`unsure`](crate::basis::unsure); `None` where it has no ring):
-    /// the per-point search's result where no lane is unsure, and [`Table::ring_all`] (F1, F2) or
+    /// The `K` nearest of the base block to the chunk of samples at `local0` along axis 0 in the
+    /// row's cell `cell` there (the other axes are the row's: its key shares and `bound`), with the
+    /// table's points as candidates (where [`Table::PRUNES`], those in `among`, its
+    /// [`Table::contenders`]; `among` is unused elsewhere), and the lanes whose result the exact
+    /// search must settle ([`unsure`](crate::basis::unsure); `None` where it has no ring): the
+    /// per-point search's result where no lane is unsure, and [`Table::ring_all`] (F1, F2) or
     /// [`Table::settled`] (F3, F4, after the row's other chunks) makes it so where some are.
     /// `metric` is the plan's, [chosen](Metric::chosen) by the caller once per row, `bound` the
     /// row's part of the exact search's test ([`RowBound`]) and `row` the row's view of the base
@@ -956,32 +957,32 @@ impl<const D: usize, const N: usize> Table<D, N> {
         &self,
         metric: Metric,
         bound: &RowBound<D>,
-        (cell, local): (Tuple<U32x16, D>, Tuple<F32x16, D>),
+        (cell, local0): (u32, F32x16),
         among: u32,
         row: &BaseRow<'_, N>,
     ) -> ([Candidate<F32x16>; K], Option<M32x16>) {
-        let at = self.cell_at(cell.0[0].0[0]);
+        let at = self.cell_at(cell);
         let (placed, ids, rest) = (&row.placed[at], &row.ids[at], Self::shares(row, at));
         // Along axis 0 the delta varies by lane; the other axes' share of the key is the row's.
         let best: [Candidate<F32x16>; K] = if Self::PRUNES && Selection::<N, K>::STREAMS {
             Selection::<N, K>::streamed_among(
                 among,
                 #[inline(always)]
-                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
+                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local0),
             )
         } else if Selection::<N, K>::STREAMS {
             // Each candidate made where the network takes it: the best few stay in registers.
             Selection::<N, K>::streamed(
                 #[inline(always)]
-                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
+                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local0),
             )
         } else {
             Selection::<N, K>::apply(Tuple::from_fn(
                 #[inline(always)]
-                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local.0[0]),
+                |n| Self::candidate(metric, placed[n], Self::share(&rest, n), ids[n], local0),
             ))
         };
-        (best, bound.unsure(metric, local.0[0], &best))
+        (best, bound.unsure(metric, local0, &best))
     }
 
     /// The `K` nearest to the lanes of chunk `part` of the row, from the base block's `best`
@@ -1447,7 +1448,7 @@ mod tests {
                     let k = if same { j } else { 0 };
                     assert_eq!(ch.cell, pc.0[0].0[k], "{i} {j}");
                     assert_eq!(ch.local0.0[j].to_bits(), pl.0[0].0[k].to_bits(), "{i} {j}");
-                    // The other axes are the row's, as the renderer lays the chunk out.
+                    // The other axes are the row's, as the per-point lanes lay a chunk out.
                     let (c, l) = lanes_at::<2>(&place, U32x16::splat(ch.cell), ch.local0);
                     assert_eq!((c.0[1].0[j], l.0[1].0[j]), (3, 0.25));
                 }

@@ -57,56 +57,60 @@
 //! table of each cell's feature point, hashed once, and chunks of 16 samples in a cell read
 //! their candidates from it (the crate's `region` module), with the per-point path's bits; the
 //! per-point column is the same render at eight times the spacing (two samples a cell), where
-//! every sample hashes its own cells as a shader does. Measured on a 2-core AMD EPYC (Zen 3) VM
-//! with AVX2 and no AVX-512 (with glibc's mmap threshold fixed, as the bench's docs describe,
-//! so that runs repeat), ns per sample (lower is better), every figure from one run of the
-//! whole bench (session 39). Machines differ between sessions: compare the columns, not these
-//! figures with older ones.
+//! every sample hashes its own cells as a shader does. "Ours" is the paper's `3^d` search
+//! unless the column says exact. Measured on a 2-core AMD EPYC (Zen 3) VM with AVX2 and no
+//! AVX-512 (with glibc's mmap threshold fixed, as the bench's docs describe, so that runs
+//! repeat), ns per sample (lower is better), one thread unless the column says two cores, every
+//! figure from one run of the whole bench (session 42). Machines differ between sessions:
+//! compare the columns, not these figures with older ones.
 //!
-//! | workload | ours, 1 thread | ours exact, 1 thread | ours per point, 1 thread | ours, 2 threads | simdnoise | noise-rs | fastnoise-lite |
+//! | workload | ours | ours exact | ours per point | ours, 2 cores | simdnoise | noise-rs | fastnoise-lite |
 //! |---|---|---|---|---|---|---|---|
-//! | 2D F1, 1024^2 | 1.20 | 1.59 | 7.04 | 0.56 | 4.35 | 69.0 | 42.0 |
-//! | 2D F2, 1024^2 | 3.42 | 3.98 | 8.90 | 1.83 | 5.76 | - | 43.1 |
-//! | 3D F1, 128^3 | 4.09 | 4.92 | 25.9 | 1.96 | 16.4 | 140 | 142 |
-//! | 3D F2, 128^3 | 6.14 | 8.52 | 34.9 | 3.65 | 20.7 | - | 132 |
+//! | 2D F1, 1024^2 | 1.01 | 1.37 | 6.24 | 0.58 | 4.46 | 77.2 | 48.8 |
+//! | 2D F2, 1024^2 | 3.42 | 3.63 | 7.98 | 1.66 | 5.77 | - | 46.7 |
+//! | 3D F1, 128^3 | 4.02 | 4.81 | 26.4 | 2.99 | 16.6 | 136 | 128 |
+//! | 3D F2, 128^3 | 7.93 | 8.98 | 32.9 | 3.91 | 18.8 | - | 128 |
 //!
 //! Each line's whole measurement runs inside its rayon pool, as a render loop on a pool's
 //! thread would (entering a pool from outside wakes its thread once per call: 0.1 to 0.3 ms
-//! when measured in session 21). As ratios, one thread against one thread: 2D F1 at 3.6x the
-//! speed of simdnoise, 57x that of noise-rs and 35x that of fastnoise-lite; 3D F1 at 4.0x
-//! simdnoise, 34x noise-rs and 35x fastnoise-lite; 2D F2 at 1.68x simdnoise and 13x
-//! fastnoise-lite; 3D F2 at 3.4x simdnoise and 21x fastnoise-lite. (simdnoise keeps its points
+//! when measured in session 21). As ratios, one thread against one thread: 2D F1 at 4.4x the
+//! speed of simdnoise, 77x that of noise-rs and 49x that of fastnoise-lite; 3D F1 at 4.1x
+//! simdnoise, 34x noise-rs and 32x fastnoise-lite; 2D F2 at 1.69x simdnoise and 14x
+//! fastnoise-lite; 3D F2 at 2.4x simdnoise and 16x fastnoise-lite. (simdnoise keeps its points
 //! on circles, needs no exact search and returns squared distances and no ids.) The tables
-//! make rendering 2.6x (2D F2) to 6.3x (3D F1) as fast as the per-point path, whose cells
+//! make rendering 2.3x (2D F2) to 6.6x (3D F1) as fast as the per-point path, whose cells
 //! share the affine part of their hashes (the `hash` module's `Near`); their selection
 //! networks run streamed ([`network::Selection::streamed`]), which keeps the best candidates
-//! in registers, and they pick the metric once per row. The per-point path runs at 0.59x (3D
-//! F2) to 0.65x (2D F2) simdnoise's speed here, where each 16-lane value takes two 8-lane
-//! registers. The speed goals this crate was built to are stated for an AVX-512 machine; there
-//! (session 22, older code, another VM) the per-point path ran at 0.68x to 0.82x simdnoise's
-//! speed, 5.35 ns a 2D F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1 render at 1.29 ns.
-//! The exact search costs 1.16x (2D F2) to 1.39x (3D F2) the `3^d` search. For F3 and
-//! F4 at full jitter nearly every chunk is unsure of some lane and searches the ring around
-//! the base block (98 cells in 3D); such a chunk skips the ring cells whose least key over its
-//! lanes exceeds the largest `k`-th key of its unsure lanes, and the exact F4 render took 1.45x
-//! the instructions of the `3^d` one in 3D (4.05x before the skipping) and 2.0x in 2D (4.12x
-//! before; callgrind, AVX2, 128^3 and 1024^2 at 1/16 cell, session 29). Two threads gave 2.14x
-//! one on 2D F1 (whose one-thread line ran in a slow phase of the host: its `render_into` line
-//! gave 0.99 ns, and a second run of the group 1.00 and 0.99 ns for the two), 1.87x on 2D F2,
-//! 2.09x on 3D F1 and 1.68x on 3D F2. On this VM such figures move by 10-60% from run to run
-//! (3D F1 took 3.59 ns in session 37's run, simdnoise 15.6). Without the fixed threshold, a render that allocates
-//! its output afresh can spend much of its time in page faults, depending on the allocator's
-//! state; `Noise::render_into` reuses a `Field`'s buffers, as an animation would, and runs at
-//! about the speeds above (within this VM's noise of them) with or without the fixed
-//! threshold.
+//! in registers, and they pick the metric once per row. The per-point path runs at 0.57x (3D
+//! F2) to 0.72x (2D F1 and F2) simdnoise's speed here, where each 16-lane value takes two
+//! 8-lane registers. The speed goals this crate was built to are stated for an AVX-512
+//! machine; there (session 22, older code, another VM) the per-point path ran at 0.68x to
+//! 0.82x simdnoise's speed, 5.35 ns a 2D F1 sample and 19.9 ns a 3D F1 sample, and the 2D F1
+//! render at 1.29 ns.
+//!
+//! The exact search costs 1.06x (2D F2), 1.13x (3D F2), 1.20x (3D F1) and 1.36x (2D F1) the
+//! `3^d` search. For F3 and F4 at full jitter nearly every chunk is unsure of some lane and
+//! searches the ring around the base block (98 cells in 3D); such a chunk skips the ring cells
+//! whose least key over its lanes exceeds the largest `k`-th key of its unsure lanes, and the
+//! exact F4 render took 1.45x the instructions of the `3^d` one in 3D (4.05x before the
+//! skipping) and 2.0x in 2D (4.12x before; callgrind, AVX2, 128^3 and 1024^2 at 1/16 cell,
+//! session 29). Two threads gave 1.75x one on 2D F1 (its `render_into` lines 1.82x), 2.06x on
+//! 2D F2, 2.03x on 3D F2 and, in a slow phase of the host, 1.35x on 3D F1 (its `render_into`
+//! lines 1.75x; the same render timed outside criterion in quiet runs gave 1.91x in session
+//! 41). On this VM such figures move by 10-60% from run to run: a second run of the bench, in
+//! a slower phase, gave 1.31 ns for 2D F1 and 5.50 for simdnoise. Without the fixed threshold,
+//! a render that allocates its output afresh can spend much of its time in page faults,
+//! depending on the allocator's state; `Noise::render_into` reuses a `Field`'s buffers, as an
+//! animation would, and runs at about the speeds above (within this VM's noise of them) with
+//! or without the fixed threshold.
 //!
 //! [`network::insert`] runs comparator after comparator for `k` of 1 and 2, and for `k` of 3
 //! and 4 chooses each slot from comparisons with the new candidate, all independent: LLVM
 //! compiled the comparators' in-place selects there to AVX2 masked stores, microcoded on AMD's
 //! Zen. With the same bits, exact renders of 2D F3 from tables at 16 samples a cell went from
 //! 31.1 to 10.0 ns a sample, and of 3D F4 at 8 from 124 to 48.5 ns (one thread, session 35;
-//! the README has the table); shifting for F2 too had made an exact 2D F2 render from tables
-//! take 5.1 ns a sample against 4.1 (session 36).
+//! `docs/performance.md` has the table); shifting for F2 too had made an exact 2D F2 render
+//! from tables take 5.1 ns a sample against 4.1 (session 36).
 //!
 //! ## Features
 //!

@@ -35,15 +35,17 @@
 //! ## Speed
 //!
 //! `cargo run --release -p worley-gpu --example bench` prints samples per second of every
-//! backend for 2D F1 and F1..F4 (exact search, jitter 1). On the 2-core development machine,
-//! whose "GPU" is lavapipe (Mesa's Vulkan on the CPU), timed by GPU timestamps:
+//! backend for 2D F1 and F1..F4 (exact search, jitter 1). On the 2-core development machine
+//! (AMD EPYC, AVX2), whose "GPU" is lavapipe (Mesa's Vulkan on the CPU), timed by GPU
+//! timestamps, medians of three runs (session 33; runs differed by up to 45%, and the
+//! README says more):
 //!
 //! | case | size | CPU scalar, 1 thread | CPU lanes, 2 threads | `eval`, 2 threads | GPU (lavapipe) |
 //! |---|---|---|---|---|---|
-//! | 2D F1 | 512^2 | 3.3 M/s | 107.8 M/s | 22.8 M/s | 56.6 M/s |
-//! | 2D F1 | 2048^2 | 2.6 M/s | 123.8 M/s | 28.4 M/s | 56.8 M/s |
-//! | 2D F1..F4 | 512^2 | 1.7 M/s | 43.9 M/s | 10.4 M/s | 35.7 M/s |
-//! | 2D F1..F4 | 2048^2 | 1.5 M/s | 40.3 M/s | 8.4 M/s | 34.9 M/s |
+//! | 2D F1 | 512^2 | 2.6 M/s | 117.6 M/s | 18.5 M/s | 66.2 M/s |
+//! | 2D F1 | 2048^2 | 2.7 M/s | 245.7 M/s | 20.8 M/s | 67.5 M/s |
+//! | 2D F1..F4 | 512^2 | 1.6 M/s | 21.4 M/s | 5.8 M/s | 40.5 M/s |
+//! | 2D F1..F4 | 2048^2 | 1.6 M/s | 39.6 M/s | 5.2 M/s | 36.5 M/s |
 //!
 //! `scripts/gpu-bench.sh` runs the same binary on a machine with a real GPU; no such machine
 //! has run it yet, so there are no real-GPU figures here.

@@ -50,7 +50,7 @@ pub enum Command {
     Animate {
         /// The material.
         material: String,
-        /// Output: .png (animated), .gif, or a name with `{frame}` in it.
+        /// Output: .png (animated), .gif, or a .png name with `{frame}` in it (numbered frames).
         #[arg(long, short)]
         output: PathBuf,
         /// Number of frames in the loop.
@@ -87,7 +87,7 @@ pub enum Command {
         #[arg(long, default_value_t = 512)]
         size: u32,
         /// Frames rendered per material and backend (after one warm-up frame).
-        #[arg(long, default_value_t = 5)]
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..))]
         frames: u32,
         /// Only these materials (default: all).
         #[arg(long = "material")]

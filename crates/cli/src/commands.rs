@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
@@ -80,8 +80,14 @@ fn list() -> Result<()> {
     for m in all() {
         let _ = writeln!(out, "{:<14} {}", m.name(), m.doc());
     }
-    print!("{out}");
-    Ok(())
+    print(&out)
+}
+
+/// Writes `text` to standard output, an error (not a panic) where it cannot, as when it is a
+/// closed pipe or a full disk.
+fn print(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes()).and_then(|()| out.flush()).context("cannot write to standard output")
 }
 
 fn params(name: &str) -> Result<()> {
@@ -91,8 +97,7 @@ fn params(name: &str) -> Result<()> {
         let _ = writeln!(out, "{:<18} {:<44} {}", u.name, describe(u), u.doc);
     }
     let _ = writeln!(out, "\nraw channels (EXR): {}", m.channels()[3..].join(", "));
-    print!("{out}");
-    Ok(())
+    print(&out)
 }
 
 /// The material `name` with the parameters `look` gives: its preset, then `--set`, then the
@@ -125,6 +130,10 @@ fn configure(name: &str, look: &Look) -> Result<(&'static dyn Material, UniformV
 
 fn render(name: &str, path: &Path, depth: u8, look: &Look, quiet: bool) -> Result<()> {
     let kind = output::still_kind(path)?;
+    if kind == Still::Exr && depth != 8 {
+        bail!("--depth is for PNG files: an EXR file always holds 32-bit floats");
+    }
+    output::check_writable(path)?;
     let (m, values) = configure(name, look)?;
     let (w, h) = look.size;
     let renderer = Renderer::new(look.backend)?;
@@ -147,6 +156,12 @@ enum Movie {
 fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: bool) -> Result<()> {
     let text = path.to_string_lossy();
     let movie = if text.contains("{frame}") {
+        if output::extension(path).as_deref() != Some("png") {
+            bail!(
+                "numbered frames are PNG files: name them .png, as in frame_{{frame}}.png, not {}",
+                path.display()
+            );
+        }
         Movie::Numbered
     } else {
         match output::extension(path).as_deref() {
@@ -164,29 +179,48 @@ fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: b
     if !(fps.is_finite() && (0.1..=240.0).contains(&fps)) {
         bail!("--fps must be from 0.1 to 240, not {fps}");
     }
+    let frame_path = |i: u32| PathBuf::from(text.replace("{frame}", &format!("{i:04}")));
+    match movie {
+        Movie::Numbered => {
+            (0..frames).try_for_each(|i| output::check_writable(&frame_path(i)).map(|_| ()))?
+        }
+        Movie::Apng | Movie::Gif => drop(output::check_writable(path)?),
+    }
     let (m, mut values) = configure(name, look)?;
     let (w, h) = look.size;
     let renderer = Renderer::new(look.backend)?;
     let start: f32 = values.get("time").map_or(0.0, |t| f32::from_bits(t[0]));
     let pb = bar(u64::from(frames), quiet, "frames");
-    let mut images = Vec::new();
-    for i in 0..frames {
+    // Frame `i`, rendered as the output needs it: a movie holds one frame at a time.
+    let mut frame = |i: u32| {
         values.set_f32("time", &[start + i as f32 / frames as f32])?;
         let image = renderer.render(m, &values, w, h)?;
-        if let Movie::Numbered = movie {
-            let file = text.replace("{frame}", &format!("{i:04}"));
-            atomic(Path::new(&file), |f| output::png(f, &image, 8))?;
-        } else {
-            images.push(image);
-        }
         pb.inc(1);
-    }
+        Ok(image)
+    };
+    let made = match movie {
+        Movie::Apng => atomic(path, |f| output::apng(f, frames, fps, frame)),
+        Movie::Gif => atomic(path, |f| output::gif(f, frames, fps, frame)),
+        Movie::Numbered => {
+            let mut written = Vec::new();
+            let made = (0..frames).try_for_each(|i| {
+                let image = frame(i)?;
+                let file = frame_path(i);
+                atomic(&file, |f| output::png(f, &image, 8))?;
+                written.push(file);
+                Ok::<_, anyhow::Error>(())
+            });
+            if made.is_err() {
+                // No partial sequence: the frames this run wrote go with it.
+                for file in &written {
+                    let _ = std::fs::remove_file(file);
+                }
+            }
+            made
+        }
+    };
     pb.finish_and_clear();
-    match movie {
-        Movie::Apng => atomic(path, |f| output::apng(f, &images, fps)),
-        Movie::Gif => atomic(path, |f| output::gif(f, &images, fps)),
-        Movie::Numbered => Ok(()),
-    }
+    made
 }
 
 fn export_shader(name: &str, lang: Lang, path: &Path) -> Result<()> {
@@ -204,8 +238,7 @@ fn export_shader(name: &str, lang: Lang, path: &Path) -> Result<()> {
         let export::ShaderCode::Text(text) = code else {
             bail!("SPIR-V is binary: give a file with -o");
         };
-        std::io::stdout().write_all(text.as_bytes())?;
-        return Ok(());
+        return print(&text);
     }
     atomic(path, |f| Ok(f.write_all(&code.to_bytes())?))
 }
@@ -228,6 +261,11 @@ fn thumbnail(rgb: &[u8], w: u32, h: u32) -> Vec<u8> {
 
 fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
     worley_materials::check_size(size, size)?;
+    if size < 2 {
+        bail!(
+            "--size must be at least 2 for the gallery, whose contact sheet halves every picture, not {size}"
+        );
+    }
     std::fs::create_dir_all(dir).with_context(|| format!("cannot make the folder {}", dir.display()))?;
     let renderer = Renderer::new(backend)?;
     if !quiet {
@@ -298,7 +336,14 @@ fn bench(size: u32, frames: u32, only: &[String]) -> Result<()> {
     let materials: Vec<&dyn Material> = if only.is_empty() {
         all().iter().map(|m| &**m).collect()
     } else {
-        only.iter().map(|n| get(n)).collect::<Result<_, _>>()?
+        let mut named: Vec<&dyn Material> = Vec::new();
+        for m in only.iter().map(|n| get(n)) {
+            let m = m?;
+            if !named.iter().any(|n| n.name() == m.name()) {
+                named.push(m);
+            }
+        }
+        named
     };
     let gpu = worley_gpu::Gpu::new().ok();
     let cpu = Renderer::Cpu.describe();
@@ -334,17 +379,16 @@ fn bench(size: u32, frames: u32, only: &[String]) -> Result<()> {
         for (_, frame) in &backends {
             frame(m, &values)?;
             let (mut wall, mut gpu_time) = (Duration::ZERO, Some(0.0));
-            for _ in 0..frames.max(1) {
+            for _ in 0..frames {
                 let t = Instant::now();
                 let g = frame(m, &values)?;
                 wall += t.elapsed();
                 gpu_time = gpu_time.zip(g).map(|(a, b)| a + b);
             }
-            let seconds = gpu_time.unwrap_or(wall.as_secs_f64()) / f64::from(frames.max(1));
+            let seconds = gpu_time.unwrap_or(wall.as_secs_f64()) / f64::from(frames);
             let _ = write!(table, " {:.1} |", 1.0 / seconds);
         }
         table.push('\n');
     }
-    print!("{table}");
-    Ok(())
+    print(&table)
 }

@@ -1,24 +1,42 @@
 //! Writing files: never half-written (a temporary name in the same folder, then a rename), and
 //! the encoders: PNG (8 or 16 bit), EXR (float, every channel), animated PNG, GIF.
 
-use std::fs::File;
+use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Context, Result, bail};
 use worley_materials::Image;
 
 /// Writes `path` through `write`, to a temporary file in the same folder that is renamed into
-/// place only when everything was written.
+/// place only when everything was written. A `path` that is a symbolic link is written where
+/// it points (the link stays); one that is not a regular file, such as `/dev/stdout` or a
+/// named pipe, is written directly, as nothing can be renamed over it.
 pub fn atomic(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>) -> Result<()> {
-    let dir = check_writable(path)?;
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.part", std::process::id()));
-    let result = write_then_rename(&tmp, path, write);
+    // A link is resolved to the file it names; a dangling one is replaced by the file.
+    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    let resolved = if is_link { std::fs::canonicalize(path).ok() } else { None };
+    let target = resolved.as_deref().unwrap_or(path);
+    if std::fs::metadata(target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        let file = OpenOptions::new()
+            .write(true)
+            .open(target)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        let mut w = BufWriter::new(file);
+        let written = write(&mut w).and_then(|()| Ok(w.flush()?));
+        return written.with_context(|| format!("cannot write {}", path.display()));
+    }
+    let dir = check_writable(target)?;
+    // Not named after the file: a name near the system's limit of 255 bytes would overflow.
+    static WRITES: AtomicU64 = AtomicU64::new(0);
+    let tmp =
+        dir.join(format!(".worley-{}-{}.part", std::process::id(), WRITES.fetch_add(1, Ordering::Relaxed)));
+    let result = write_then_rename(&tmp, target, write);
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result
+    result.with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// Checks that `path` names a file in an existing folder (what [`atomic`] needs), returning
@@ -42,11 +60,10 @@ fn write_then_rename(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<File>) -> Result<()>,
 ) -> Result<()> {
-    let file = File::create(tmp).with_context(|| format!("cannot write {}", path.display()))?;
-    let mut w = BufWriter::new(file);
+    let mut w = BufWriter::new(File::create(tmp)?);
     write(&mut w)?;
     w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-    std::fs::rename(tmp, path).with_context(|| format!("cannot write {}", path.display()))
+    Ok(std::fs::rename(tmp, path)?)
 }
 
 /// The file kinds `render` writes, from the extension.
@@ -123,30 +140,34 @@ pub fn exr(w: impl Write + Seek, image: &Image) -> Result<()> {
     Ok(())
 }
 
-/// An animated PNG that loops forever, `fps` frames per second.
-pub fn apng(w: impl Write, frames: &[Image], fps: f32) -> Result<()> {
-    let first = &frames[0];
+/// An animated PNG of `count` frames that loops forever, `fps` frames per second, each frame
+/// made by `frame` (given its index) as the file needs it, so that only one is held at a time.
+pub fn apng(w: impl Write, count: u32, fps: f32, mut frame: impl FnMut(u32) -> Result<Image>) -> Result<()> {
+    let first = frame(0)?;
     let mut enc = png::Encoder::new(w, first.width, first.height);
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
-    enc.set_animated(frames.len() as u32, 0)?;
+    enc.set_animated(count, 0)?;
     let (num, den) = delay(fps);
     enc.set_frame_delay(num, den)?;
     let mut writer = enc.write_header()?;
-    for f in frames {
-        writer.write_image_data(&f.rgb8())?;
+    writer.write_image_data(&first.rgb8())?;
+    for i in 1..count {
+        writer.write_image_data(&frame(i)?.rgb8())?;
     }
     writer.finish()?;
     Ok(())
 }
 
-/// A GIF that loops forever (colours quantised to 256 per frame).
-pub fn gif(w: impl Write, frames: &[Image], fps: f32) -> Result<()> {
+/// A GIF of `count` frames that loops forever (colours quantised to 256 per frame), each frame
+/// made by `frame` as the file needs it.
+pub fn gif(w: impl Write, count: u32, fps: f32, mut frame: impl FnMut(u32) -> Result<Image>) -> Result<()> {
     use image::codecs::gif::{GifEncoder, Repeat};
     let mut enc = GifEncoder::new_with_speed(w, 10);
     enc.set_repeat(Repeat::Infinite)?;
     let (num, den) = delay(fps);
-    for f in frames {
+    for i in 0..count {
+        let f = frame(i)?;
         let rgba: Vec<u8> = f.rgb8().chunks_exact(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect();
         let buffer = image::RgbaImage::from_raw(f.width, f.height, rgba).expect("sized");
         let delay = image::Delay::from_numer_denom_ms(u32::from(num) * 1000, u32::from(den));

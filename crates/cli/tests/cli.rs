@@ -223,6 +223,7 @@ fn bad_input_is_a_clear_message_exit_code_2_and_no_file() {
     let out = dir.join("x.png");
     let o = s(&out);
     let jpg = dir.join("x.jpg");
+    let exr = dir.join("x.exr");
     let cases: &[(&[&str], &str)] = &[
         (&["render", "stoen", "-o", o], "did you mean `stone`"),
         (&["render", "stone", "-o", o, "--set", "mortr=0.1"], "did you mean `mortar`"),
@@ -233,12 +234,14 @@ fn bad_input_is_a_clear_message_exit_code_2_and_no_file() {
         (&["render", "stone", "-o", s(&jpg)], ".png or .exr"),
         (&["render", "stone", "-o", "/nonexistent/folder/x.png"], "does not exist"),
         (&["animate", "stone", "-o", o, "--fps", "0"], "--fps must be"),
+        (&["render", "stone", "-o", s(&exr), "--depth", "16"], "--depth is for PNG files"),
+        (&["bench", "--frames", "0"], "--frames"),
         (&["params", "glas"], "no material is called `glas`"),
     ];
     for (args, message) in cases {
         let err = fails(args);
         assert!(err.contains(message), "worley {args:?}: `{err}` lacks `{message}`");
-        assert!(!out.exists(), "worley {args:?} left a file");
+        assert!(!out.exists() && !exr.exists(), "worley {args:?} left a file");
     }
     let preset = dir.join("p.toml");
     std::fs::write(&preset, "material = \"stone\"\n[params]\nscale = = 2\n").unwrap();
@@ -254,6 +257,100 @@ fn bad_input_is_a_clear_message_exit_code_2_and_no_file() {
     assert_eq!(std::fs::read(&out).unwrap(), b"old");
     let names: Vec<_> = std::fs::read_dir(&*dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert!(names.iter().all(|n| !n.to_string_lossy().ends_with(".part")), "{names:?}");
+}
+
+#[test]
+fn bench_reports_each_material_once_on_every_backend() {
+    let table = ok(&[
+        "bench",
+        "--size",
+        "8",
+        "--frames",
+        "1",
+        "--material",
+        "cells",
+        "--material",
+        "tiles",
+        "--material",
+        "cells",
+    ]);
+    let rows: Vec<&str> =
+        table.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| material")).collect();
+    assert_eq!(
+        rows.iter().map(|r| r.split(" | ").next().unwrap()).collect::<Vec<_>>(),
+        ["| cells", "| tiles"],
+        "{table}"
+    );
+    // Every backend's frame rate is a positive number.
+    for row in rows {
+        let rates: Vec<f64> =
+            row.trim_matches('|').split('|').skip(1).map(|c| c.trim().parse().unwrap()).collect();
+        assert!(rates.len() >= 2 && rates.iter().all(|&r| r > 0.0), "{row}");
+    }
+}
+
+#[test]
+fn gallery_and_animations_check_everything_before_they_write() {
+    let dir = scratch("whole");
+    let gallery = dir.join("gallery");
+    let err = fails(&["gallery", "-o", s(&gallery), "--size", "1", "--backend", "cpu"]);
+    assert!(err.contains("at least 2"), "{err}");
+    assert!(!gallery.exists(), "the gallery started");
+    let tiny = ["--frames", "3", "--size", "8x8", "--backend", "cpu"];
+    let animate = |pattern: &Path| {
+        let mut args: Vec<String> = ["animate", "cells", "-o"].map(String::from).to_vec();
+        args.push(s(pattern).to_string());
+        args.extend(tiny.map(String::from));
+        fails(&args.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    // A pattern whose frames would not be PNG files.
+    let err = animate(&dir.join("f_{frame}.gif"));
+    assert!(err.contains("numbered frames are PNG files"), "{err}");
+    // A frame that cannot be written (its name is a folder): refused before the first is.
+    std::fs::create_dir(dir.join("f_0001.png")).unwrap();
+    let err = animate(&dir.join("f_{frame}.png"));
+    assert!(err.contains("f_0001.png: it is a folder"), "{err}");
+    assert!(!dir.join("f_0000.png").exists(), "a partial sequence");
+    // A movie whose folder is missing: refused before rendering.
+    let err = animate(&dir.join("none/a.png"));
+    assert!(err.contains("does not exist"), "{err}");
+}
+
+#[test]
+fn outputs_go_through_links_devices_and_long_names() {
+    let dir = scratch("outputs");
+    let tiny = ["cells", "--size", "8x8", "--backend", "cpu"];
+    let render = |path: &Path| {
+        let mut args: Vec<String> = ["render"].into_iter().chain(tiny).map(String::from).collect();
+        args.extend(["-o".to_string(), s(path).to_string()]);
+        ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    };
+    // A link is written where it points, and stays a link.
+    let (target, link) = (dir.join("target.png"), dir.join("link.png"));
+    std::fs::write(&target, b"old").unwrap();
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    render(&link);
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert_eq!(png_rgb(&target).0, 8);
+    // A name of 254 bytes, within the system's 255.
+    let long = dir.join(format!("{}.png", "n".repeat(250)));
+    render(&long);
+    assert_eq!(png_rgb(&long).0, 8);
+    let names: Vec<_> = std::fs::read_dir(&*dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert!(names.iter().all(|n| !n.to_string_lossy().ends_with(".part")), "{names:?}");
+    // A device is written directly: the shader reaches standard output as with `-o -`.
+    let via_device = ok(&["export", "cells", "-o", "/dev/stdout"]);
+    assert_eq!(via_device, ok(&["export", "cells", "-o", "-"]));
+    // Standard output that cannot take the text is an error, not a panic.
+    if Path::new("/dev/full").exists() {
+        for args in [&["list"][..], &["params", "stone"][..], &["export", "cells", "-o", "-"][..]] {
+            let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+            let out = Command::new(env!("CARGO_BIN_EXE_worley")).args(args).stdout(full).output().unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "worley {args:?}: {err}");
+            assert!(err.contains("cannot write to standard output") && !err.contains("panicked"), "{err}");
+        }
+    }
 }
 
 #[test]

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
@@ -12,7 +12,7 @@ use worley_shade::{UniformValues, export, wgsl};
 
 use worley_cli::args::{Backend, Cli, Command, Lang, Look, Preview};
 use worley_cli::backend::Renderer;
-use worley_cli::output::{self, Still, atomic};
+use worley_cli::output::{self, FramePattern, Still, atomic};
 
 /// Runs the command `cli` names.
 pub fn run(cli: Cli) -> Result<()> {
@@ -83,11 +83,23 @@ fn list() -> Result<()> {
     print(&out)
 }
 
-/// Writes `text` to standard output, an error (not a panic) where it cannot, as when it is a
-/// closed pipe or a full disk.
+/// Writes `text` to standard output, an error (not a panic) where it cannot, as on a full disk.
+/// A reader that closed the pipe (`worley list | head -1`) took what it wanted: that is no
+/// error.
 fn print(text: &str) -> Result<()> {
     let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes()).and_then(|()| out.flush()).context("cannot write to standard output")
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(e).context("cannot write to standard output")
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Writes a line to standard error, as `eprintln!` does but without its panic where standard
+/// error is closed (`worley gallery 2>&1 | head -1`): the work goes on, unreported.
+pub(crate) fn note(line: std::fmt::Arguments<'_>) {
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
 }
 
 fn params(name: &str) -> Result<()> {
@@ -150,19 +162,18 @@ fn render(name: &str, path: &Path, depth: u8, look: &Look, quiet: bool) -> Resul
 enum Movie {
     Apng,
     Gif,
-    Numbered,
+    Numbered(FramePattern),
 }
 
 fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: bool) -> Result<()> {
-    let text = path.to_string_lossy();
-    let movie = if text.contains("{frame}") {
+    let movie = if let Some(pattern) = FramePattern::new(path) {
         if output::extension(path).as_deref() != Some("png") {
             bail!(
                 "numbered frames are PNG files: name them .png, as in frame_{{frame}}.png, not {}",
                 path.display()
             );
         }
-        Movie::Numbered
+        Movie::Numbered(pattern)
     } else {
         match output::extension(path).as_deref() {
             Some("png" | "apng") => Movie::Apng,
@@ -179,10 +190,9 @@ fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: b
     if !(fps.is_finite() && (0.1..=240.0).contains(&fps)) {
         bail!("--fps must be from 0.1 to 240, not {fps}");
     }
-    let frame_path = |i: u32| PathBuf::from(text.replace("{frame}", &format!("{i:04}")));
-    match movie {
-        Movie::Numbered => {
-            (0..frames).try_for_each(|i| output::check_writable(&frame_path(i)).map(|_| ()))?
+    match &movie {
+        Movie::Numbered(pattern) => {
+            (0..frames).try_for_each(|i| output::check_writable(&pattern.at(i)).map(|_| ()))?
         }
         Movie::Apng | Movie::Gif => drop(output::check_writable(path)?),
     }
@@ -201,11 +211,11 @@ fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: b
     let made = match movie {
         Movie::Apng => atomic(path, |f| output::apng(f, frames, fps, frame)),
         Movie::Gif => atomic(path, |f| output::gif(f, frames, fps, frame)),
-        Movie::Numbered => {
+        Movie::Numbered(pattern) => {
             let mut written = Vec::new();
             let made = (0..frames).try_for_each(|i| {
                 let image = frame(i)?;
-                let file = frame_path(i);
+                let file = pattern.at(i);
                 atomic(&file, |f| output::png(f, &image, 8))?;
                 written.push(file);
                 Ok::<_, anyhow::Error>(())
@@ -269,7 +279,11 @@ fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot make the folder {}", dir.display()))?;
     let renderer = Renderer::new(backend)?;
     if !quiet {
-        eprintln!("rendering {} materials at {size}x{size} on the {}", all().len(), renderer.describe());
+        note(format_args!(
+            "rendering {} materials at {size}x{size} on the {}",
+            all().len(),
+            renderer.describe()
+        ));
     }
     let pb = bar(all().len() as u64 * 2, quiet, "pictures");
     let (tw, th) = (size / 2, size / 2);
@@ -317,12 +331,12 @@ fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
     atomic(&dir.join("index.html"), |f| Ok(f.write_all(html.as_bytes())?))?;
     if !quiet {
         let total: Duration = times.iter().sum();
-        eprintln!(
+        note(format_args!(
             "wrote {} pictures, gallery.png and index.html to {} in {:.2} s",
             times.len(),
             dir.display(),
             total.as_secs_f64()
-        );
+        ));
     }
     Ok(())
 }
@@ -366,7 +380,7 @@ fn bench(size: u32, frames: u32, only: &[String]) -> Result<()> {
             }),
         ));
     } else {
-        eprintln!("no GPU adapter found: benchmarking the CPU only");
+        note(format_args!("no GPU adapter found: benchmarking the CPU only"));
     }
     let mut table = format!("frames per second at {size}x{size}\n\n| material |");
     for (name, _) in &backends {

@@ -20,7 +20,7 @@ fn main() -> ExitCode {
     match commands::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("worley: {e:#}");
+            commands::note(format_args!("worley: {e:#}"));
             ExitCode::from(2)
         }
     }

@@ -1,9 +1,10 @@
 //! Writing files: never half-written (a temporary name in the same folder, then a rename), and
 //! the encoders: PNG (8 or 16 bit), EXR (float, every channel), animated PNG, GIF.
 
+use std::ffi::{OsStr, OsString};
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Context, Result, bail};
@@ -82,6 +83,62 @@ pub fn still_kind(path: &Path) -> Result<Still> {
         Some("exr") => Ok(Still::Exr),
         _ => bail!("cannot tell the format of {}: name it .png or .exr", path.display()),
     }
+}
+
+/// The name of a numbered sequence of frames: a path with `{frame}` in it, cut there, each
+/// piece's bytes kept as they are (a name need not be UTF-8).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FramePattern(Vec<OsString>);
+
+impl FramePattern {
+    /// What stands for the frame's number.
+    const FRAME: &str = "{frame}";
+
+    /// The pattern of `path`, or `None` where it has no `{frame}`.
+    #[must_use]
+    pub fn new(path: &Path) -> Option<Self> {
+        let pieces = split(path.as_os_str(), Self::FRAME);
+        (pieces.len() > 1).then_some(FramePattern(pieces))
+    }
+
+    /// The path of frame `i`: every `{frame}` replaced by `i` in four digits or more.
+    #[must_use]
+    pub fn at(&self, i: u32) -> PathBuf {
+        let number = format!("{i:04}");
+        let mut path = self.0[0].clone();
+        for piece in &self.0[1..] {
+            path.push(&number);
+            path.push(piece);
+        }
+        PathBuf::from(path)
+    }
+}
+
+/// `text` cut at every `sep`, byte for byte.
+#[cfg(unix)]
+fn split(text: &OsStr, sep: &str) -> Vec<OsString> {
+    use std::os::unix::ffi::OsStrExt;
+    let (bytes, sep) = (text.as_bytes(), sep.as_bytes());
+    let mut pieces = Vec::new();
+    let mut start = 0;
+    let mut at = 0;
+    while at + sep.len() <= bytes.len() {
+        if &bytes[at..at + sep.len()] == sep {
+            pieces.push(OsStr::from_bytes(&bytes[start..at]).to_owned());
+            at += sep.len();
+            start = at;
+        } else {
+            at += 1;
+        }
+    }
+    pieces.push(OsStr::from_bytes(&bytes[start..]).to_owned());
+    pieces
+}
+
+/// `text` cut at every `sep` (where the name is not Unicode, its odd parts replaced).
+#[cfg(not(unix))]
+fn split(text: &OsStr, sep: &str) -> Vec<OsString> {
+    text.to_string_lossy().split(sep).map(OsString::from).collect()
 }
 
 /// The lower-case extension of `path`.

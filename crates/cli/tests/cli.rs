@@ -169,6 +169,17 @@ fn animate_writes_looping_apng_gif_and_numbered_frames() {
     ok(&["animate", "cells", "-o", s(&pattern), "--frames", "3", "--size", "24x24", "--backend", "cpu"]);
     let (a, b) = (png_rgb(&dir.join("f_0000.png")), png_rgb(&dir.join("f_0001.png")));
     assert!(dir.join("f_0002.png").exists() && a != b, "frames exist and move");
+
+    // A name that is not UTF-8 keeps its bytes.
+    use std::os::unix::ffi::OsStrExt;
+    let odd = |tail: &[u8]| dir.join(std::ffi::OsStr::from_bytes(&[b"caf\xe9_", tail].concat()));
+    let status = Command::new(env!("CARGO_BIN_EXE_worley"))
+        .args(["animate", "cells", "--frames", "2", "--size", "8x8", "--backend", "cpu", "-o"])
+        .arg(odd(b"{frame}.png"))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    assert_eq!(png_rgb(&odd(b"0001.png")).0, 8);
 }
 
 /// Runs `tool args` when the tool is installed; fails when `WORLEY_REQUIRE_TOOLS=1` and it
@@ -350,6 +361,22 @@ fn outputs_go_through_links_devices_and_long_names() {
             assert_eq!(out.status.code(), Some(2), "worley {args:?}: {err}");
             assert!(err.contains("cannot write to standard output") && !err.contains("panicked"), "{err}");
         }
+    }
+    // A reader that closed the pipe took what it wanted (`worley list 2>&1 | head -1`): no
+    // error, and an error of the command's own still exits with 2 where standard error is that
+    // closed pipe too, rather than panicking in the report.
+    for (args, code) in
+        [(&["list"][..], 0), (&["export", "cells", "-o", "-"][..], 0), (&["params", "nosuch"][..], 2)]
+    {
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let status = Command::new(env!("CARGO_BIN_EXE_worley"))
+            .args(args)
+            .stdout(writer.try_clone().unwrap())
+            .stderr(writer)
+            .status()
+            .unwrap();
+        assert_eq!(status.code(), Some(code), "worley {args:?} into a closed pipe");
     }
 }
 

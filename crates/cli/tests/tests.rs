@@ -1,2 +1,3 @@
-//! Integration tests of the worley binary.
+//! Integration tests of the worley binary and of its file writers.
 mod cli;
+mod output;

@@ -191,10 +191,8 @@ fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: b
         bail!("--fps must be from 0.1 to 240, not {fps}");
     }
     match &movie {
-        Movie::Numbered(pattern) => {
-            (0..frames).try_for_each(|i| output::check_writable(&pattern.at(i)).map(|_| ()))?
-        }
-        Movie::Apng | Movie::Gif => drop(output::check_writable(path)?),
+        Movie::Numbered(pattern) => (0..frames).try_for_each(|i| output::check_writable(&pattern.at(i)))?,
+        Movie::Apng | Movie::Gif => output::check_writable(path)?,
     }
     let (m, mut values) = configure(name, look)?;
     let (w, h) = look.size;
@@ -211,23 +209,15 @@ fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: b
     let made = match movie {
         Movie::Apng => atomic(path, |f| output::apng(f, frames, fps, frame)),
         Movie::Gif => atomic(path, |f| output::gif(f, frames, fps, frame)),
-        Movie::Numbered(pattern) => {
-            let mut written = Vec::new();
-            let made = (0..frames).try_for_each(|i| {
+        // No partial sequence: every frame is staged, and put in place once all are written
+        // (on an error, the staged ones go, and the files there before stay as they were).
+        Movie::Numbered(pattern) => (0..frames)
+            .map(|i| {
                 let image = frame(i)?;
-                let file = pattern.at(i);
-                atomic(&file, |f| output::png(f, &image, 8))?;
-                written.push(file);
-                Ok::<_, anyhow::Error>(())
-            });
-            if made.is_err() {
-                // No partial sequence: the frames this run wrote go with it.
-                for file in &written {
-                    let _ = std::fs::remove_file(file);
-                }
-            }
-            made
-        }
+                output::stage(&pattern.at(i), |f| output::png(f, &image, 8))
+            })
+            .collect::<Result<Vec<_>>>()
+            .and_then(|staged| staged.into_iter().try_for_each(output::Staged::commit)),
     };
     pb.finish_and_clear();
     made
@@ -276,8 +266,19 @@ fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
             "--size must be at least 2 for the gallery, whose contact sheet halves every picture, not {size}"
         );
     }
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot make the folder {}", dir.display()))?;
     let renderer = Renderer::new(backend)?;
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot make the folder {}", dir.display()))?;
+    let picture = |m: &dyn Material, preview: Preview| match preview {
+        Preview::Flat => format!("{}.png", m.name()),
+        Preview::Sphere => format!("{}_sphere.png", m.name()),
+    };
+    for name in all()
+        .iter()
+        .flat_map(|m| [picture(&**m, Preview::Flat), picture(&**m, Preview::Sphere)])
+        .chain(["gallery.png".into(), "index.html".into()])
+    {
+        output::check_writable(&dir.join(name))?;
+    }
     if !quiet {
         note(format_args!(
             "rendering {} materials at {size}x{size} on the {}",
@@ -302,7 +303,7 @@ fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
             let t = Instant::now();
             let image = renderer.render(&**m, &values, size, size)?;
             times.push(t.elapsed());
-            let file = if j == 0 { format!("{}.png", m.name()) } else { format!("{}_sphere.png", m.name()) };
+            let file = picture(&**m, preview);
             atomic(&dir.join(&file), |f| output::png(f, &image, 8))?;
             let _ =
                 writeln!(html, "<img src=\"{file}\" alt=\"{} {}\">", m.name(), ["flat", "on a sphere"][j]);

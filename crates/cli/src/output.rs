@@ -11,60 +11,171 @@ use anyhow::{Context, Result, bail};
 use worley_materials::Image;
 
 /// Writes `path` through `write`, to a temporary file in the same folder that is renamed into
-/// place only when everything was written. A `path` that is a symbolic link is written where
-/// it points (the link stays); one that is not a regular file, such as `/dev/stdout` or a
-/// named pipe, is written directly, as nothing can be renamed over it.
+/// place only when everything was written ([`stage`], then [`Staged::commit`]); a standard
+/// stream, a device or a pipe directly.
 pub fn atomic(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>) -> Result<()> {
-    // A link is resolved to the file it names; a dangling one is replaced by the file.
-    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
-    let resolved = if is_link { std::fs::canonicalize(path).ok() } else { None };
-    let target = resolved.as_deref().unwrap_or(path);
-    if std::fs::metadata(target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
-        let file = OpenOptions::new()
-            .write(true)
-            .open(target)
-            .with_context(|| format!("cannot write {}", path.display()))?;
-        let mut w = BufWriter::new(file);
-        let written = write(&mut w).and_then(|()| Ok(w.flush()?));
-        return written.with_context(|| format!("cannot write {}", path.display()));
-    }
-    let dir = check_writable(target)?;
-    // Not named after the file: a name near the system's limit of 255 bytes would overflow.
-    static WRITES: AtomicU64 = AtomicU64::new(0);
-    let tmp =
-        dir.join(format!(".worley-{}-{}.part", std::process::id(), WRITES.fetch_add(1, Ordering::Relaxed)));
-    let result = write_then_rename(&tmp, target, write);
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.with_context(|| format!("cannot write {}", path.display()))
+    stage(path, write)?.commit()
 }
 
-/// Checks that `path` names a file in an existing folder (what [`atomic`] needs), returning
-/// the folder; for failing before long work rather than after it.
-pub fn check_writable(path: &Path) -> Result<&Path> {
-    let dir = match path.parent() {
+/// Where a write to a path goes.
+enum Destination {
+    /// Standard output or error, named as `/dev/stdout` or `/dev/fd/1`: written through the
+    /// stream itself, so that a file it is redirected to is added to, as the shell asked, and
+    /// not replaced.
+    Stream(File),
+    /// A device or a named pipe, which nothing can be renamed over: written in place.
+    Device(PathBuf),
+    /// A regular file, or none yet: replaced by a rename. A symbolic link is followed (the link
+    /// stays); a dangling one is replaced by the file.
+    File(PathBuf),
+}
+
+impl Destination {
+    fn of(path: &Path) -> Self {
+        if let Some(stream) = standard_stream(path) {
+            return Destination::Stream(stream);
+        }
+        let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+        let target =
+            is_link.then(|| std::fs::canonicalize(path).ok()).flatten().unwrap_or_else(|| path.into());
+        if std::fs::metadata(&target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+            Destination::Device(target)
+        } else {
+            Destination::File(target)
+        }
+    }
+}
+
+/// The standard stream that `path` names, as its own handle.
+#[cfg(unix)]
+fn standard_stream(path: &Path) -> Option<File> {
+    use std::os::fd::AsFd;
+    let fd = match path.to_str()? {
+        "/dev/stdout" | "/dev/fd/1" | "/proc/self/fd/1" => std::io::stdout().as_fd().try_clone_to_owned(),
+        "/dev/stderr" | "/dev/fd/2" | "/proc/self/fd/2" => std::io::stderr().as_fd().try_clone_to_owned(),
+        _ => return None,
+    };
+    fd.ok().map(File::from)
+}
+
+/// The standard stream that `path` names (none but on Unix).
+#[cfg(not(unix))]
+fn standard_stream(_: &Path) -> Option<File> {
+    None
+}
+
+/// A file written to a temporary name beside the one it is for, put in place by
+/// [`Staged::commit`] and removed if dropped before: for one file, or for a set that must be
+/// written whole or not at all (numbered frames).
+#[must_use = "a staged file is removed unless committed"]
+pub struct Staged {
+    /// The temporary file and where it goes; none where the data went straight to a stream
+    /// or device.
+    rename: Option<(PathBuf, PathBuf)>,
+    /// The name the user gave, for messages.
+    shown: PathBuf,
+}
+
+impl Staged {
+    /// Puts the file in place.
+    pub fn commit(mut self) -> Result<()> {
+        if let Some((tmp, target)) = &self.rename {
+            std::fs::rename(tmp, target).with_context(|| format!("cannot write {}", self.shown.display()))?;
+            self.rename = None;
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        if let Some((tmp, _)) = &self.rename {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+}
+
+/// Writes `path`'s contents through `write`: to a temporary file in its folder, with the
+/// permissions of the file it replaces, for [`Staged::commit`] to rename into place; a
+/// standard stream, a device or a pipe directly.
+pub fn stage(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>) -> Result<Staged> {
+    let context = || format!("cannot write {}", path.display());
+    let (file, rename) = match Destination::of(path) {
+        Destination::Stream(stream) => (stream, None),
+        Destination::Device(device) => {
+            (OpenOptions::new().write(true).open(&device).with_context(context)?, None)
+        }
+        Destination::File(target) => {
+            let tmp = temporary_name(writable_folder(path, &target)?);
+            let file = File::create_new(&tmp).with_context(context)?;
+            if let Ok(old) = std::fs::metadata(&target) {
+                let _ = file.set_permissions(old.permissions());
+            }
+            (file, Some((tmp, target)))
+        }
+    };
+    // Held from here, so that the temporary file goes on any error.
+    let staged = Staged { rename, shown: path.to_path_buf() };
+    let mut w = BufWriter::new(file);
+    write(&mut w)
+        .and_then(|()| {
+            let file = w.into_inner().map_err(|e| e.into_error())?;
+            if staged.rename.is_some() {
+                file.sync_all()?;
+            }
+            Ok(())
+        })
+        .with_context(context)?;
+    Ok(staged)
+}
+
+/// A name for a temporary file in `dir`, new in this process. Not named after the file: a
+/// name near the system's limit of 255 bytes would overflow.
+fn temporary_name(dir: &Path) -> PathBuf {
+    static WRITES: AtomicU64 = AtomicU64::new(0);
+    dir.join(format!(".worley-{}-{}.part", std::process::id(), WRITES.fetch_add(1, Ordering::Relaxed)))
+}
+
+/// Checks that `path` can be written as [`atomic`] writes it: a stream or device, or a file
+/// whose folder exists and takes new files (tried with an empty one); for failing before long
+/// work rather than after it.
+pub fn check_writable(path: &Path) -> Result<()> {
+    match Destination::of(path) {
+        Destination::Stream(_) | Destination::Device(_) => Ok(()),
+        Destination::File(target) => {
+            let dir = writable_folder(path, &target)?;
+            let probe = temporary_name(dir);
+            File::create_new(&probe).with_context(|| {
+                format!(
+                    "cannot write {}: no file can be made in the folder {}",
+                    path.display(),
+                    dir.display()
+                )
+            })?;
+            let _ = std::fs::remove_file(&probe);
+            Ok(())
+        }
+    }
+}
+
+/// The folder of `target` (where `path`, the name the user gave, leads), if it is a folder
+/// and `target` is not one.
+fn writable_folder<'a>(path: &Path, target: &'a Path) -> Result<&'a Path> {
+    if path.as_os_str().as_encoded_bytes().ends_with(b"/") {
+        bail!("cannot write {}: a name that ends in / names a folder", path.display());
+    }
+    if target.is_dir() {
+        bail!("cannot write {}: it is a folder", path.display());
+    }
+    let dir = match target.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    if !dir.is_dir() {
-        bail!("cannot write {}: the folder {} does not exist", path.display(), dir.display());
+    match std::fs::metadata(dir) {
+        Ok(m) if m.is_dir() => Ok(dir),
+        Ok(_) => bail!("cannot write {}: {} is not a folder", path.display(), dir.display()),
+        Err(_) => bail!("cannot write {}: the folder {} does not exist", path.display(), dir.display()),
     }
-    if path.is_dir() {
-        bail!("cannot write {}: it is a folder", path.display());
-    }
-    Ok(dir)
-}
-
-fn write_then_rename(
-    tmp: &Path,
-    path: &Path,
-    write: impl FnOnce(&mut BufWriter<File>) -> Result<()>,
-) -> Result<()> {
-    let mut w = BufWriter::new(File::create(tmp)?);
-    write(&mut w)?;
-    w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-    Ok(std::fs::rename(tmp, path)?)
 }
 
 /// The file kinds `render` writes, from the extension.
@@ -169,7 +280,7 @@ pub fn png(w: impl Write, image: &Image, depth: u8) -> Result<()> {
 
 /// An OpenEXR file of every channel as 32-bit floats: `R`, `G`, `B` (linear), then the raw
 /// channels under their own names.
-pub fn exr(w: impl Write + Seek, image: &Image) -> Result<()> {
+pub fn exr(mut w: impl Write + Seek, image: &Image) -> Result<()> {
     use exr::prelude::*;
     let n = image.channels.len();
     let channels: Vec<AnyChannel<FlatSamples>> = image
@@ -193,8 +304,15 @@ pub fn exr(w: impl Write + Seek, image: &Image) -> Result<()> {
         Encoding::FAST_LOSSLESS,
         AnyChannels::sort(channels.into()),
     );
-    exr::prelude::Image::from_layer(layer).write().to_buffered(w).context("cannot encode the EXR file")?;
-    Ok(())
+    let image = exr::prelude::Image::from_layer(layer);
+    // The encoder seeks back to fill in its table of offsets: a pipe gets the file whole.
+    if w.stream_position().is_ok() {
+        image.write().to_buffered(w).context("cannot encode the EXR file")
+    } else {
+        let mut file = std::io::Cursor::new(Vec::new());
+        image.write().to_buffered(&mut file).context("cannot encode the EXR file")?;
+        Ok(w.write_all(file.get_ref())?)
+    }
 }
 
 /// An animated PNG of `count` frames that loops forever, `fps` frames per second, each frame

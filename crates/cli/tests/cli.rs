@@ -325,6 +325,41 @@ fn gallery_and_animations_check_everything_before_they_write() {
     // A movie whose folder is missing: refused before rendering.
     let err = animate(&dir.join("none/a.png"));
     assert!(err.contains("does not exist"), "{err}");
+    // A sequence that fails part-way (its third frame a link to a full device) leaves the
+    // files there before as they were, and nothing of its own.
+    if Path::new("/dev/full").exists() {
+        let seq = dir.join("seq");
+        std::fs::create_dir(&seq).unwrap();
+        for i in [0, 1, 3] {
+            std::fs::write(seq.join(format!("f_{i:04}.png")), b"old").unwrap();
+        }
+        std::os::unix::fs::symlink("/dev/full", seq.join("f_0002.png")).unwrap();
+        let mut args = vec!["animate", "cells", "-o"];
+        let pattern = seq.join("f_{frame}.png");
+        args.push(s(&pattern));
+        args.extend(["--frames", "4", "--size", "8x8", "--backend", "cpu"]);
+        let err = fails(&args);
+        assert!(err.contains("f_0002.png"), "{err}");
+        let mut names: Vec<_> =
+            std::fs::read_dir(&seq).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        names.sort();
+        assert_eq!(names, ["f_0000.png", "f_0001.png", "f_0002.png", "f_0003.png"]);
+        for i in [0, 1, 3] {
+            assert_eq!(std::fs::read(seq.join(format!("f_{i:04}.png"))).unwrap(), b"old", "frame {i}");
+        }
+    }
+    // A gallery one of whose files cannot be written: refused before any picture is made.
+    std::fs::create_dir_all(gallery.join("index.html")).unwrap();
+    let err = fails(&["gallery", "-o", s(&gallery), "--size", "8", "--backend", "cpu"]);
+    assert!(err.contains("index.html: it is a folder"), "{err}");
+    assert_eq!(std::fs::read_dir(&gallery).unwrap().count(), 1, "pictures were written");
+    // Names whose folder is a file, or that end in `/`.
+    std::fs::write(dir.join("file.txt"), b"").unwrap();
+    for (path, message) in [("file.txt/x.png", "file.txt is not a folder"), ("x.png/", "names a folder")] {
+        let path = dir.join(path);
+        let err = fails(&["render", "cells", "-o", s(&path), "--size", "8x8", "--backend", "cpu"]);
+        assert!(err.contains(message), "{err}");
+    }
 }
 
 #[test]
@@ -352,6 +387,34 @@ fn outputs_go_through_links_devices_and_long_names() {
     // A device is written directly: the shader reaches standard output as with `-o -`.
     let via_device = ok(&["export", "cells", "-o", "/dev/stdout"]);
     assert_eq!(via_device, ok(&["export", "cells", "-o", "-"]));
+    // `/dev/stdout` redirected to a file adds to it, as `>>` asks, rather than replacing it.
+    let log = dir.join("log.wgsl");
+    std::fs::write(&log, "// header\n").unwrap();
+    let append = std::fs::OpenOptions::new().append(true).open(&log).unwrap();
+    let status = Command::new(env!("CARGO_BIN_EXE_worley"))
+        .args(["export", "cells", "-o", "/dev/stdout"])
+        .stdout(append)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    assert_eq!(std::fs::read_to_string(&log).unwrap(), format!("// header\n{via_device}"));
+    // A replaced file keeps its permissions.
+    use std::os::unix::fs::PermissionsExt;
+    let private = dir.join("private.png");
+    std::fs::write(&private, b"old").unwrap();
+    std::fs::set_permissions(&private, std::fs::Permissions::from_mode(0o600)).unwrap();
+    render(&private);
+    assert_eq!(std::fs::metadata(&private).unwrap().permissions().mode() & 0o777, 0o600);
+    // An EXR file through a named pipe, which cannot seek, arrives whole.
+    let (fifo, file) = (dir.join("pipe.exr"), dir.join("file.exr"));
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let reader = std::thread::spawn({
+        let fifo = fifo.clone();
+        move || std::fs::read(fifo).unwrap()
+    });
+    render(&fifo);
+    render(&file);
+    assert_eq!(reader.join().unwrap(), std::fs::read(&file).unwrap());
     // Standard output that cannot take the text is an error, not a panic.
     if Path::new("/dev/full").exists() {
         for args in [&["list"][..], &["params", "stone"][..], &["export", "cells", "-o", "-"][..]] {

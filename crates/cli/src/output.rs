@@ -6,6 +6,7 @@ use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use anyhow::{Context, Result, bail};
 use worley_materials::Image;
@@ -76,11 +77,40 @@ pub struct Staged {
     shown: PathBuf,
 }
 
+/// The temporary files of the [`Staged`] writes of this process not yet put in place or
+/// removed, for [`exit_removing_staged`].
+static STAGED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn staged_files() -> MutexGuard<'static, Vec<PathBuf>> {
+    STAGED.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// Removes the temporary file of every staged write and ends the process with `code`: for a
+/// handler of the signals that stop it (Ctrl-C), which would otherwise leave them behind. No
+/// write stages a file once this has begun.
+pub fn exit_removing_staged(code: i32) -> ! {
+    let files = staged_files();
+    for tmp in files.iter() {
+        let _ = std::fs::remove_file(tmp);
+    }
+    std::process::exit(code)
+}
+
 impl Staged {
+    /// A write of `shown` through the new file `tmp`, to be renamed to `target`: `tmp` made
+    /// and listed in [`STAGED`] in one step.
+    fn create(tmp: PathBuf, target: PathBuf, shown: &Path) -> std::io::Result<(File, Self)> {
+        let mut files = staged_files();
+        let file = File::create_new(&tmp)?;
+        files.push(tmp.clone());
+        Ok((file, Staged { rename: Some((tmp, target)), shown: shown.to_path_buf() }))
+    }
+
     /// Puts the file in place.
     pub fn commit(mut self) -> Result<()> {
         if let Some((tmp, target)) = &self.rename {
             std::fs::rename(tmp, target).with_context(|| format!("cannot write {}", self.shown.display()))?;
+            staged_files().retain(|f| f != tmp);
             self.rename = None;
         }
         Ok(())
@@ -91,6 +121,7 @@ impl Drop for Staged {
     fn drop(&mut self) {
         if let Some((tmp, _)) = &self.rename {
             let _ = std::fs::remove_file(tmp);
+            staged_files().retain(|f| f != tmp);
         }
     }
 }
@@ -100,22 +131,23 @@ impl Drop for Staged {
 /// standard stream, a device or a pipe directly.
 pub fn stage(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>) -> Result<Staged> {
     let context = || format!("cannot write {}", path.display());
-    let (file, rename) = match Destination::of(path) {
-        Destination::Stream(stream) => (stream, None),
+    let direct = |file| (file, Staged { rename: None, shown: path.to_path_buf() });
+    // The staged write held from when its file is made, so that the file goes on any error.
+    let (file, staged) = match Destination::of(path) {
+        Destination::Stream(stream) => direct(stream),
         Destination::Device(device) => {
-            (OpenOptions::new().write(true).open(&device).with_context(context)?, None)
+            direct(OpenOptions::new().write(true).open(&device).with_context(context)?)
         }
         Destination::File(target) => {
             let tmp = temporary_name(writable_folder(path, &target)?);
-            let file = File::create_new(&tmp).with_context(context)?;
-            if let Ok(old) = std::fs::metadata(&target) {
+            let old = std::fs::metadata(&target);
+            let (file, staged) = Staged::create(tmp, target, path).with_context(context)?;
+            if let Ok(old) = old {
                 let _ = file.set_permissions(old.permissions());
             }
-            (file, Some((tmp, target)))
+            (file, staged)
         }
     };
-    // Held from here, so that the temporary file goes on any error.
-    let staged = Staged { rename, shown: path.to_path_buf() };
     let mut w = BufWriter::new(file);
     write(&mut w)
         .and_then(|()| {
@@ -144,16 +176,15 @@ pub fn check_writable(path: &Path) -> Result<()> {
         Destination::Stream(_) | Destination::Device(_) => Ok(()),
         Destination::File(target) => {
             let dir = writable_folder(path, &target)?;
-            let probe = temporary_name(dir);
-            File::create_new(&probe).with_context(|| {
+            // Made as a write is, and dropped: removed, whatever stops the process.
+            let probe = Staged::create(temporary_name(dir), target.clone(), path);
+            probe.map(drop).with_context(|| {
                 format!(
                     "cannot write {}: no file can be made in the folder {}",
                     path.display(),
                     dir.display()
                 )
-            })?;
-            let _ = std::fs::remove_file(&probe);
-            Ok(())
+            })
         }
     }
 }

@@ -444,6 +444,45 @@ fn outputs_go_through_links_devices_and_long_names() {
 }
 
 #[test]
+fn stopped_by_a_signal_it_leaves_no_temporary_file() {
+    let dir = scratch("stopped");
+    let movie = dir.join("long.png");
+    for signal in ["INT", "TERM"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_worley"))
+            .args([
+                "animate",
+                "stone",
+                "--frames",
+                "10000",
+                "--size",
+                "256x256",
+                "--backend",
+                "cpu",
+                "-q",
+                "-o",
+            ])
+            .arg(&movie)
+            .spawn()
+            .unwrap();
+        let part = || {
+            std::fs::read_dir(&*dir)
+                .unwrap()
+                .any(|e| e.unwrap().file_name().to_string_lossy().ends_with(".part"))
+        };
+        let start = std::time::Instant::now();
+        while !part() {
+            assert!(start.elapsed().as_secs() < 120, "no temporary file appeared");
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let kill =
+            Command::new("kill").args([format!("-{signal}"), child.id().to_string()]).status().unwrap();
+        assert!(kill.success());
+        assert_eq!(child.wait().unwrap().code(), Some(130), "SIG{signal}");
+        assert!(!part() && !movie.exists(), "SIG{signal} left a file");
+    }
+}
+
+#[test]
 fn view_runs_the_viewer_or_says_how_to_get_it() {
     // Beside the binary (cargo builds the workspace's binaries into one folder).
     let beside = Path::new(env!("CARGO_BIN_EXE_worley")).with_file_name("worley-viewer");

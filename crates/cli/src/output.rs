@@ -133,7 +133,9 @@ pub fn stage(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>
     let context = || format!("cannot write {}", path.display());
     let direct = |file| (file, Staged { rename: None, shown: path.to_path_buf() });
     // The staged write held from when its file is made, so that the file goes on any error.
-    let (file, staged) = match Destination::of(path) {
+    let destination = Destination::of(path);
+    let to_stream = matches!(destination, Destination::Stream(_));
+    let (file, staged) = match destination {
         Destination::Stream(stream) => direct(stream),
         Destination::Device(device) => {
             direct(OpenOptions::new().write(true).open(&device).with_context(context)?)
@@ -149,16 +151,25 @@ pub fn stage(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> Result<()>
         }
     };
     let mut w = BufWriter::new(file);
-    write(&mut w)
-        .and_then(|()| {
-            let file = w.into_inner().map_err(|e| e.into_error())?;
-            if staged.rename.is_some() {
-                file.sync_all()?;
-            }
-            Ok(())
-        })
-        .with_context(context)?;
-    Ok(staged)
+    let written = write(&mut w).and_then(|()| {
+        let file = w.into_inner().map_err(|e| e.into_error())?;
+        if staged.rename.is_some() {
+            file.sync_all()?;
+        }
+        Ok(())
+    });
+    match written {
+        // A reader that closed the pipe took what it wanted, as with `-o -`.
+        Err(e) if to_stream && is_broken_pipe(&e) => Ok(staged),
+        written => written.with_context(context).map(|()| staged),
+    }
+}
+
+/// Whether `e` comes of writing to a pipe that its reader closed.
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.root_cause()
+        .downcast_ref::<std::io::Error>()
+        .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
 }
 
 /// A name for a temporary file in `dir`, new in this process. Not named after the file: a

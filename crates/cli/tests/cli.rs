@@ -428,9 +428,12 @@ fn outputs_go_through_links_devices_and_long_names() {
     // A reader that closed the pipe took what it wanted (`worley list 2>&1 | head -1`): no
     // error, and an error of the command's own still exits with 2 where standard error is that
     // closed pipe too, rather than panicking in the report.
-    for (args, code) in
-        [(&["list"][..], 0), (&["export", "cells", "-o", "-"][..], 0), (&["params", "nosuch"][..], 2)]
-    {
+    for (args, code) in [
+        (&["list"][..], 0),
+        (&["export", "cells", "-o", "-"][..], 0),
+        (&["export", "cells", "-o", "/dev/stdout"][..], 0),
+        (&["params", "nosuch"][..], 2),
+    ] {
         let (reader, writer) = std::io::pipe().unwrap();
         drop(reader);
         let status = Command::new(env!("CARGO_BIN_EXE_worley"))

@@ -191,7 +191,7 @@ fn animate(name: &str, path: &Path, frames: u32, fps: f32, look: &Look, quiet: b
         bail!("--fps must be from 0.1 to 240, not {fps}");
     }
     match &movie {
-        Movie::Numbered(pattern) => (0..frames).try_for_each(|i| output::check_writable(&pattern.at(i)))?,
+        Movie::Numbered(pattern) => output::check_all_writable((0..frames).map(|i| pattern.at(i)))?,
         Movie::Apng | Movie::Gif => output::check_writable(path)?,
     }
     let (m, mut values) = configure(name, look)?;
@@ -272,13 +272,13 @@ fn gallery(dir: &Path, size: u32, backend: Backend, quiet: bool) -> Result<()> {
         Preview::Flat => format!("{}.png", m.name()),
         Preview::Sphere => format!("{}_sphere.png", m.name()),
     };
-    for name in all()
-        .iter()
-        .flat_map(|m| [picture(&**m, Preview::Flat), picture(&**m, Preview::Sphere)])
-        .chain(["gallery.png".into(), "index.html".into()])
-    {
-        output::check_writable(&dir.join(name))?;
-    }
+    output::check_all_writable(
+        all()
+            .iter()
+            .flat_map(|m| [picture(&**m, Preview::Flat), picture(&**m, Preview::Sphere)])
+            .chain(["gallery.png".into(), "index.html".into()])
+            .map(|name| dir.join(name)),
+    )?;
     if !quiet {
         note(format_args!(
             "rendering {} materials at {size}x{size} on the {}",

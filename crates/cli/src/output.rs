@@ -1,6 +1,7 @@
 //! Writing files: never half-written (a temporary name in the same folder, then a rename), and
 //! the encoders: PNG (8 or 16 bit), EXR (float, every channel), animated PNG, GIF.
 
+use std::collections::BTreeSet;
 use std::ffi::{OsStr, OsString};
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, Write};
@@ -79,9 +80,9 @@ pub struct Staged {
 
 /// The temporary files of the [`Staged`] writes of this process not yet put in place or
 /// removed, for [`exit_removing_staged`].
-static STAGED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+static STAGED: Mutex<BTreeSet<PathBuf>> = Mutex::new(BTreeSet::new());
 
-fn staged_files() -> MutexGuard<'static, Vec<PathBuf>> {
+fn staged_files() -> MutexGuard<'static, BTreeSet<PathBuf>> {
     STAGED.lock().unwrap_or_else(PoisonError::into_inner)
 }
 
@@ -102,7 +103,7 @@ impl Staged {
     fn create(tmp: PathBuf, target: PathBuf, shown: &Path) -> std::io::Result<(File, Self)> {
         let mut files = staged_files();
         let file = File::create_new(&tmp)?;
-        files.push(tmp.clone());
+        files.insert(tmp.clone());
         Ok((file, Staged { rename: Some((tmp, target)), shown: shown.to_path_buf() }))
     }
 
@@ -110,7 +111,7 @@ impl Staged {
     pub fn commit(mut self) -> Result<()> {
         if let Some((tmp, target)) = &self.rename {
             std::fs::rename(tmp, target).with_context(|| format!("cannot write {}", self.shown.display()))?;
-            staged_files().retain(|f| f != tmp);
+            staged_files().remove(tmp);
             self.rename = None;
         }
         Ok(())
@@ -121,7 +122,7 @@ impl Drop for Staged {
     fn drop(&mut self) {
         if let Some((tmp, _)) = &self.rename {
             let _ = std::fs::remove_file(tmp);
-            staged_files().retain(|f| f != tmp);
+            staged_files().remove(tmp);
         }
     }
 }
@@ -183,21 +184,28 @@ fn temporary_name(dir: &Path) -> PathBuf {
 /// whose folder exists and takes new files (tried with an empty one); for failing before long
 /// work rather than after it.
 pub fn check_writable(path: &Path) -> Result<()> {
-    match Destination::of(path) {
-        Destination::Stream(_) | Destination::Device(_) => Ok(()),
-        Destination::File(target) => {
-            let dir = writable_folder(path, &target)?;
-            // Made as a write is, and dropped: removed, whatever stops the process.
-            let probe = Staged::create(temporary_name(dir), target.clone(), path);
-            probe.map(drop).with_context(|| {
-                format!(
-                    "cannot write {}: no file can be made in the folder {}",
-                    path.display(),
-                    dir.display()
-                )
-            })
+    check_all_writable([path])
+}
+
+/// [`check_writable`] for every path of a set (a sequence's frames, a gallery's pictures),
+/// each folder tried once.
+pub fn check_all_writable(paths: impl IntoIterator<Item = impl AsRef<Path>>) -> Result<()> {
+    let mut tried = BTreeSet::new();
+    for path in paths {
+        let path = path.as_ref();
+        let Destination::File(target) = Destination::of(path) else { continue };
+        let dir = writable_folder(path, &target)?;
+        if tried.contains(dir) {
+            continue;
         }
+        // Made as a write is, and dropped: removed, whatever stops the process.
+        let probe = Staged::create(temporary_name(dir), target.clone(), path);
+        probe.map(drop).with_context(|| {
+            format!("cannot write {}: no file can be made in the folder {}", path.display(), dir.display())
+        })?;
+        tried.insert(dir.to_path_buf());
     }
+    Ok(())
 }
 
 /// The folder of `target` (where `path`, the name the user gave, leads), if it is a folder
